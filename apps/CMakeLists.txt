@@ -5,7 +5,7 @@ pipenav_firmware_library(pipenav_apps_common
           common/console_service.cpp
   LIBRARIES pipenav_kernel)
 
-pipenav_firmware_library(pipenav_apps_robot SOURCES robot/sensor_fit.cpp
+pipenav_firmware_library(pipenav_apps_robot SOURCES robot/sensor_fit.cpp robot/motion_command_frame.cpp
                          robot/control/attitude_observer.cpp robot/control/wheel_pid.cpp
                          robot/control/stabiliser.cpp robot/control/motion_controller.cpp
                          LIBRARIES pipenav_drivers)

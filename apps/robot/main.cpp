@@ -3,6 +3,7 @@
 #include "apps/common/console_service.hpp"
 #include "apps/common/device_health.hpp"
 #include "apps/robot/control/motion_controller.hpp"
+#include "apps/robot/motion_command_frame.hpp"
 #include "apps/robot/sensor_fit.hpp"
 #include "board.hpp"
 #include "drivers/analog/sensor_channel.hpp"
@@ -19,10 +20,6 @@ constexpr uint16_t kSensorPeriodTicks = 100;
 /// Protects gears and bridges on a reversal (0 -> full duty in 25 ms) without slowing the
 /// controller, whose own steps are far smaller.
 constexpr uint16_t kMotorSlewPermillePerMs = 40;
-/// Until the mission map gives each segment's diameter, the turn geometry is that of a 14-in
-/// pipe (the seed paper's test pipe): contact radius D/2, bend centreline 1.5 D.
-constexpr float kPipeContactRadiusM = 0.1778f;
-constexpr float kBendCentrelineRadiusM = 0.5334f;
 
 // ---- Devices ----------------------------------------------------------------------------------
 drivers::RadioPort<board::Radio> radio;
@@ -58,6 +55,8 @@ robot::MotionControllerConfig controllerConfig() {
 
 robot::MotionController controller(controllerConfig());
 robot::MotionCommand motionCommand = {robot::MotionPhase::Idle, 0.0f, 0.0f, 0.0f};
+robot::TurnGeometry turnGeometry = robot::kBootTurnGeometry;
+uint16_t refusedCommands = 0;  // ControlCommand frames with an impossible fitting geometry
 robot::ControlOutputs controlOutputs;
 
 drivers::SensorChannel waterSensors[robot::kWaterSensorCount] = {
@@ -139,18 +138,21 @@ drivers::DeviceStatus imuStatus() {
 // The packets are not used yet: the radio session comes with the navigator.
 void radioTask() { radio.service(lastPacket); }
 
-// A command from the board's command source (the rig on the native board), converted to the
-// controller's units; the last one stays in force.
+// A command from the board's command source (the rig on the native board); the last one stays
+// in force. Its fitting geometry goes to the turn generator before its phase takes effect in the
+// next step; a command with an impossible geometry is refused and counted.
 void takeMotionCommand() {
   board::ControlCommandFrame frame;
   if (!board::takeControlCommand(frame)) {
     return;
   }
-  constexpr float kRadPerDeg = 3.14159265f / 180.0f;
-  motionCommand.phase = static_cast<robot::MotionPhase>(frame.phase);
-  motionCommand.speedMps = static_cast<float>(frame.speedMmps) * 0.001f;
-  motionCommand.turnAngleRad = static_cast<float>(frame.turnAngleDeg) * kRadPerDeg;
-  motionCommand.turnAzimuthRad = static_cast<float>(frame.turnAzimuthDeg) * kRadPerDeg;
+  if (!robot::takeControlCommandFrame(frame, motionCommand, turnGeometry)) {
+    if (refusedCommands < 0xFFFFU) {
+      ++refusedCommands;
+    }
+    return;
+  }
+  controller.setTurnGeometry(turnGeometry.contactRadiusM(), turnGeometry.turnRadiusM());
 }
 
 // Every 5 ms: encoders and the newest IMU sample in, one control step (observer, LQR, three
@@ -239,6 +241,7 @@ void formatDeviceLines(common::TextBuffer& out, uint8_t index) {
     out.append(',').appendUnsigned(board::Encoder3::invalidTransitions());
     out.append(" pump=").append(pump.sequencer().isRunning() ? "running" : "idle");
     appendSensor(out, "battery_v", battery, 2);
+    out.appendField("commands_refused", refusedCommands);
   } else {
     out.append("water");
     for (uint8_t i = 0; i < robot::kWaterSensorCount; ++i) {
@@ -272,7 +275,7 @@ int main(int argc, char** argv) {
     imu.update();
     kernel::port::delayUs(1000);
   }
-  controller.setTurnGeometry(kPipeContactRadiusM, kBendCentrelineRadiusM);
+  controller.setTurnGeometry(turnGeometry.contactRadiusM(), turnGeometry.turnRadiusM());
   consoleService.sendBanner("robot", board::kName, kernel::port::resetFlags(),
                             kernel::lastAssertId(), &appendDeviceHealth);
   scheduler.start();

@@ -28,7 +28,7 @@ struct State {
   bool hasEncoderCounts = false;
   uint8_t txPacketId = 0;
   uint32_t lastStatusMs = 0;
-  protocol::ControlCommand pendingCommand = {0, 0, 0, 0};
+  protocol::ControlCommand pendingCommand = {0, 0, 0, 0, 0, 0};
   bool hasPendingCommand = false;
 };
 

@@ -14,7 +14,7 @@ namespace hil {
 namespace protocol {
 
 /// Protocol version carried by TimeSync and TickAck; bump it on any change of the table below.
-constexpr uint8_t kProtocolVersion = 2;
+constexpr uint8_t kProtocolVersion = 3;
 
 /// Classic CAN limits.
 constexpr uint8_t kMaxDataBytes = 8;
@@ -86,8 +86,8 @@ enum class Node : uint8_t { Rig, Firmware };
     SIGNAL(PumpCommand, frequencyHz, uint16_t, 16, 16, 0, 300, "1", "Hz", \
            "Piezo drive frequency") \
   END(PumpCommand) \
-  MESSAGE(ControlCommand, controlCommand, 0x030, 6, 6, Rig, \
-          "Motion command to the robot's controller (robot::MotionCommand): phase, set-points") \
+  MESSAGE(ControlCommand, controlCommand, 0x030, 8, 8, Rig, \
+          "Motion command to the robot's controller (robot::MotionCommand): phase, set-points, fitting geometry") \
     SIGNAL(ControlCommand, phase, uint8_t, 0, 8, 0, 3, "1", "", \
            "0 = idle, 1 = track speed, 2 = hold still, 3 = turn (robot::MotionPhase)") \
     SIGNAL(ControlCommand, speedMmps, int16_t, 8, 16, -1500, 1500, "0.001", "m/s", \
@@ -96,6 +96,10 @@ enum class Node : uint8_t { Rig, Firmware };
            "Turn: the fitting's angle") \
     SIGNAL(ControlCommand, turnAzimuthDeg, int16_t, 32, 16, -180, 180, "1", "deg", \
            "Turn: direction about the pipe axis from up towards the robot's right") \
+    SIGNAL(ControlCommand, pipeDiameterMm, uint16_t, 48, 10, 0, 1023, "1", "mm", \
+           "Inner diameter of the pipe at the fitting; 0 = keep the one in force") \
+    SIGNAL(ControlCommand, turnRadiusEighthD, uint8_t, 58, 6, 0, 63, "0.125", "D", \
+           "Turn: the fitting's centreline radius in pipe diameters (bend 1.5 D = 12, tee branch 0.75 D = 6); 0 = keep") \
   END(ControlCommand) \
   MESSAGE(ImuAccel, imuAccel, 0x100, 8, 8, Rig, \
           "Accelerometer half of one IMU sample (body frame) and the die temperature") \

@@ -192,7 +192,7 @@ TEST(HilProtocolRoundTrip, TimeSyncIsLittleEndian) {
   sync.stepMs = 0x0203;
   Frame frame = {};
   ASSERT_EQ(encode(sync, frame), Error::None);
-  EXPECT_EQ(hex(frame), "10#7856341202010302");
+  EXPECT_EQ(hex(frame), "10#7856341203010302");
 }
 
 TEST(HilProtocolRoundTrip, SignedFieldsAreTwosComplement) {
@@ -222,13 +222,15 @@ TEST(HilProtocolRoundTrip, AdcBatteryPacksTenBitFieldsAcrossBytes) {
 
 TEST(HilProtocolRoundTrip, ControlCommandLayoutAndDelivery) {
   ControlCommand command = {};
-  command.phase = 3;             // Turn
-  command.speedMmps = -1500;     // 0xFA24
-  command.turnAngleDeg = 135;    // 0x87
-  command.turnAzimuthDeg = -90;  // 0xFFA6
+  command.phase = 3;               // Turn
+  command.speedMmps = -1500;       // 0xFA24
+  command.turnAngleDeg = 135;      // 0x87
+  command.turnAzimuthDeg = -90;    // 0xFFA6
+  command.pipeDiameterMm = 559;    // 22 in: 0x22F in bits 48..57
+  command.turnRadiusEighthD = 12;  // 1.5 D: 0b001100 in bits 58..63
   Frame frame = {};
   ASSERT_EQ(encode(command, frame), Error::None);
-  EXPECT_EQ(hex(frame), "30#0324FA87A6FF");
+  EXPECT_EQ(hex(frame), "30#0324FA87A6FF2F32");
   Receiver firmware(Node::Firmware);
   Message message = {};
   ASSERT_EQ(firmware.accept(frame, 0, message), Error::None);
@@ -237,6 +239,11 @@ TEST(HilProtocolRoundTrip, ControlCommandLayoutAndDelivery) {
   EXPECT_EQ(message.controlCommand.speedMmps, -1500);
   EXPECT_EQ(message.controlCommand.turnAngleDeg, 135);
   EXPECT_EQ(message.controlCommand.turnAzimuthDeg, -90);
+  EXPECT_EQ(message.controlCommand.pipeDiameterMm, 559);
+  EXPECT_EQ(message.controlCommand.turnRadiusEighthD, 12);
+  // A 6-byte frame from a version-2 rig is short and refused, not read with geometry 0.
+  frame.dlc = 6;
+  EXPECT_EQ(firmware.accept(frame, 0, message), Error::WrongLength);
   // The rig sends it; a rig-side receiver refuses it as its own.
   Receiver rig(Node::Rig);
   EXPECT_EQ(rig.accept(frame, 0, message), Error::WrongDirection);
@@ -301,25 +308,33 @@ TEST(HilProtocolEncode, RefusesValuesOutsideTheirRange) {
   EXPECT_EQ(encode(command, frame), Error::ValueOutOfRange);
   command.turnAzimuthDeg = -180;
   EXPECT_EQ(encode(command, frame), Error::None);
+  command.pipeDiameterMm = 1024;  // 10 bits
+  EXPECT_EQ(encode(command, frame), Error::ValueOutOfRange);
+  command.pipeDiameterMm = 1023;
+  command.turnRadiusEighthD = 64;  // 6 bits
+  EXPECT_EQ(encode(command, frame), Error::ValueOutOfRange);
+  command.turnRadiusEighthD = 63;
+  EXPECT_EQ(encode(command, frame), Error::None);
 }
 
 TEST(HilProtocolReceiver, RejectsOutOfRangeControlCommands) {
   Receiver firmware(Node::Firmware);
   Message message = {};
   // phase 4, then speedMmps = 1501 (0x05DD), turnAngleDeg = 181, turnAzimuthDeg = 181 (0x00B5).
-  for (const std::vector<uint8_t>& bytes :
-       {std::vector<uint8_t>{4, 0, 0, 0, 0, 0}, std::vector<uint8_t>{1, 0xDD, 0x05, 0, 0, 0},
-        std::vector<uint8_t>{3, 0, 0, 181, 0, 0}, std::vector<uint8_t>{3, 0, 0, 90, 0xB5, 0}}) {
+  for (const std::vector<uint8_t>& bytes : {std::vector<uint8_t>{4, 0, 0, 0, 0, 0, 0, 0},
+                                            std::vector<uint8_t>{1, 0xDD, 0x05, 0, 0, 0, 0, 0},
+                                            std::vector<uint8_t>{3, 0, 0, 181, 0, 0, 0, 0},
+                                            std::vector<uint8_t>{3, 0, 0, 90, 0xB5, 0, 0, 0}}) {
     EXPECT_EQ(firmware.accept(makeFrame(kControlCommandId, bytes), 0, message),
               Error::ValueOutOfRange);
     EXPECT_EQ(message.kind, MessageKind::None);
   }
-  EXPECT_EQ(firmware.accept(makeFrame(kControlCommandId, {1, 0xC8, 0, 0, 0}), 0, message),
+  EXPECT_EQ(firmware.accept(makeFrame(kControlCommandId, {1, 0xC8, 0, 0, 0, 0}), 0, message),
             Error::WrongLength);
   EXPECT_EQ(firmware.errors().count(Error::ValueOutOfRange), 4);
   EXPECT_EQ(firmware.errors().count(Error::WrongLength), 1);
   // speedMmps = 200 (0x00C8): accepted.
-  EXPECT_EQ(firmware.accept(makeFrame(kControlCommandId, {1, 0xC8, 0, 0, 0, 0}), 0, message),
+  EXPECT_EQ(firmware.accept(makeFrame(kControlCommandId, {1, 0xC8, 0, 0, 0, 0, 0, 0}), 0, message),
             Error::None);
   EXPECT_EQ(message.controlCommand.speedMmps, 200);
 }

@@ -63,7 +63,7 @@ def _packet(length: int) -> bytes:
 
 def test_protocol_constants(hil: ModuleType) -> None:
     """The protocol's constants and the message classes' table attributes."""
-    assert hil.PROTOCOL_VERSION == 2
+    assert hil.PROTOCOL_VERSION == 3
     assert (hil.MAX_PACKET_BYTES, hil.SEGMENT_PAYLOAD_BYTES, hil.MAX_SEGMENTS) == (128, 7, 19)
     assert hil.DEFAULT_SEGMENT_GAP_TIMEOUT_MS == 20
     assert [t.NAME for t in hil.MESSAGE_TYPES] == MESSAGE_NAMES

@@ -1,0 +1,40 @@
+// apps/robot/motion_command_frame.hpp — a ControlCommand frame (hil/protocol) turned into the
+// controller's MotionCommand and the turn geometry in force, with the plausibility check that
+// keeps an impossible fitting away from the turn generator.
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <stdint.h>
+
+#include "apps/robot/control/motion_command.hpp"
+#include "hil/protocol/frames.hpp"
+
+namespace robot {
+
+/// The fitting geometry the turn generator works with (MotionController::setTurnGeometry).
+struct TurnGeometry {
+  float pipeDiameterM;        ///< inner diameter of the pipe at the fitting
+  float turnRadiusDiameters;  ///< the fitting's centreline radius in pipe diameters
+
+  float contactRadiusM() const { return 0.5f * pipeDiameterM; }
+  float turnRadiusM() const { return turnRadiusDiameters * pipeDiameterM; }
+};
+
+/// Until a command gives its fitting's: the seed paper's 14-in test pipe, a long bend (1.5 D).
+constexpr TurnGeometry kBootTurnGeometry = {0.3556f, 1.5f};
+
+/// What the robot's arms span (9-22 in is 229-559 mm) with a margin, mm. A diameter outside
+/// cannot be the pipe the robot is in.
+constexpr uint16_t kMinPipeDiameterMm = 200;
+constexpr uint16_t kMaxPipeDiameterMm = 600;
+/// A centreline tighter than half a diameter is not a fitting the body can pass (a tee branch
+/// is 0.75 D), eighths of a diameter.
+constexpr uint8_t kMinTurnRadiusEighthD = 4;
+
+/// Takes `frame` into `command` and `geometry`. A geometry field of 0 keeps the value in force.
+/// False, and both left as they were, when a geometry field is outside the ranges above: the
+/// previous command stays in force (the caller counts the refusal).
+bool takeControlCommandFrame(const hil::protocol::ControlCommand& frame, MotionCommand& command,
+                             TurnGeometry& geometry);
+
+}  // namespace robot
