@@ -18,7 +18,11 @@ std::optional<MetricWindow> metricWindow(const sim::ControlSpec& spec, double ru
   auto sentS = [](double atS) { return static_cast<double>(std::llround(atS * 1000.0)) / 1000.0; };
   MetricWindow w;
   w.commandAtS = sentS(command.atS);
-  w.intervalEndS = index + 1 < spec.commands.size() ? sentS(spec.commands[index + 1].atS) : runEndS;
+  // A next command placed by position has no time before the run; the scenario then gives the
+  // window's end (the loader insists).
+  const bool nextIsTimed =
+      index + 1 < spec.commands.size() && !spec.commands[index + 1].atRouteM.has_value();
+  w.intervalEndS = nextIsTimed ? sentS(spec.commands[index + 1].atS) : runEndS;
   w.intervalEndS = std::max(w.commandAtS, std::min(w.intervalEndS, runEndS));
   // A window the scenario gives is kept as it is, only cut at the interval's end: a run cut
   // short (--seconds) then has an empty window and null steady-state figures, not figures from

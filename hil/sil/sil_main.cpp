@@ -119,6 +119,24 @@ uint32_t nowMs() {
                                (kernel::port::kCyclesPerSecond / 1000U));
 }
 
+// The rotation of the latest fitting passage (empty before the first): the body's about the
+// turn axis, as the world integrates it, and the pipe centreline's at the robot's position.
+void writeTurnColumns(const sim::GroundTruth& truth) {
+  run.csv << ',';
+  if (truth.turns.empty()) {
+    run.csv << ',';
+    return;
+  }
+  const sim::TurnRecord& turn = truth.turns.back();
+  double pipeRad = turn.targetRotationRad;  // past the fitting: all of it
+  if (truth.fitting == turn.fitting) {
+    const sim::RouteLeg& leg =
+        run.world->network().legs()[static_cast<std::size_t>(truth.position.leg)];
+    pipeRad = std::clamp(truth.position.offsetM * leg.curvaturePerM, 0.0, turn.targetRotationRad);
+  }
+  run.csv << turn.rotationAchievedRad * 180.0 / M_PI << ',' << pipeRad * 180.0 / M_PI;
+}
+
 void writeCsvRow(uint32_t timeMs) {
   const sim::GroundTruth truth = run.world->groundTruth();
   const auto& duty = run.link->motorDuties();
@@ -141,6 +159,7 @@ void writeCsvRow(uint32_t timeMs) {
       run.csv << 0;
     }
   }
+  writeTurnColumns(truth);
   run.csv << '\n';
 }
 
@@ -226,11 +245,14 @@ std::string controlReport(const sim::GroundTruth& truth) {
   const std::vector<uint32_t>& sentMs = run.link->controlCommandSentMs();
   for (std::size_t i = 0; run.control != nullptr && i < run.control->commands.size(); ++i) {
     const sim::ScheduledCommand& c = run.control->commands[i];
-    j << (i ? ", " : "") << "{\"at_s\": " << c.atS
+    j << (i ? ", " : "") << "{\"at_s\": " << (c.atRouteM ? std::string("null") : jsonNumber(c.atS))
+      << ", \"at_route_m\": " << (c.atRouteM ? jsonNumber(*c.atRouteM) : std::string("null"))
       << ", \"phase\": " << jsonString(toString(c.phase))
       << ", \"speed_mps\": " << (c.phase == sim::ControlPhase::TrackSpeed ? c.speedMps : 0.0)
       << ", \"turn_angle_deg\": " << c.turnAngleDeg
-      << ", \"turn_azimuth_deg\": " << c.turnAzimuthDeg << ", \"sent_at_s\": "
+      << ", \"turn_azimuth_deg\": " << c.turnAzimuthDeg
+      << ", \"pipe_diameter_in\": " << c.pipeDiameterIn
+      << ", \"turn_radius_diameters\": " << c.turnRadiusDiameters << ", \"sent_at_s\": "
       << (i < sentMs.size() ? jsonNumber(sentMs[i] / 1000.0) : std::string("null")) << "}";
   }
   j << "],\n";
@@ -266,7 +288,8 @@ std::string controlReport(const sim::GroundTruth& truth) {
     j << (i ? ", " : "") << "{\"type\": " << jsonString(sim::toString(t.configuration))
       << ", \"fitting\": " << jsonString(t.fittingId)
       << ", \"outcome\": " << jsonString(sim::toString(t.outcome)) << ", \"rotation_error_deg\": "
-      << (t.rotationAchievedRad - t.targetRotationRad) * 180.0 / M_PI << ", \"duration_s\": "
+      << (t.rotationAchievedRad - t.targetRotationRad) * 180.0 / M_PI
+      << ", \"max_tilt_deg\": " << t.maxTiltRad * 180.0 / M_PI << ", \"duration_s\": "
       << (isOver ? jsonNumber(t.endTimeS - t.entryTimeS) : std::string("null")) << "}";
   }
   j << "]\n";
@@ -397,7 +420,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     run.csv << "time_s,route_distance_m,speed_mps,psi_deg,phi_deg,wheel0_radps,wheel1_radps,"
-               "wheel2_radps,duty0,duty1,duty2,battery_v,pump_on,speed_setpoint_mps\n";
+               "wheel2_radps,duty0,duty1,duty2,battery_v,pump_on,speed_setpoint_mps,"
+               "turn_rotation_deg,pipe_rotation_deg\n";
   }
   if (!options.consolePath.empty() &&
       std::freopen(options.consolePath.c_str(), "w", stdout) == nullptr) {

@@ -51,6 +51,13 @@ void pushFrame(const Message& message, std::vector<protocol::Frame>& out) {
 
 WorldLink::WorldLink(sim::World& world) : world_(world) {}
 
+bool WorldLink::isDue(const sim::ScheduledCommand& command, uint32_t nowMs) const {
+  if (command.atRouteM) {
+    return world_.routeDistanceM() >= *command.atRouteM;
+  }
+  return scheduledMs(command) <= nowMs;
+}
+
 void WorldLink::setControlSchedule(const std::vector<sim::ScheduledCommand>& schedule) {
   schedule_ = schedule;
   commandSentMs_.clear();
@@ -62,6 +69,8 @@ bool WorldLink::toFrame(const sim::ScheduledCommand& command, protocol::Frame& f
   message.speedMmps = clampTo<int16_t>(command.speedMps * 1000.0, -32768, 32767);
   message.turnAngleDeg = clampTo<uint8_t>(command.turnAngleDeg, 0, 255);
   message.turnAzimuthDeg = clampTo<int16_t>(command.turnAzimuthDeg, -32768, 32767);
+  message.pipeDiameterMm = clampTo<uint16_t>(command.pipeDiameterIn * 25.4, 0, 1023);
+  message.turnRadiusEighthD = clampTo<uint8_t>(command.turnRadiusDiameters * 8.0, 0, 63);
   return protocol::encode(message, frame) == protocol::Error::None;
 }
 
@@ -70,7 +79,7 @@ void WorldLink::sensorFrames(uint32_t nowMs, std::vector<protocol::Frame>& out) 
   // Commands first: a set-point and the sensor values of the same tick reach the firmware
   // together, the command ahead (it also has the lower id, the higher bus priority).
   while (commandSentMs_.size() < schedule_.size() &&
-         scheduledMs(schedule_[commandSentMs_.size()]) <= nowMs) {
+         isDue(schedule_[commandSentMs_.size()], nowMs)) {
     protocol::Frame frame;
     if (toFrame(schedule_[commandSentMs_.size()], frame)) {
       out.push_back(frame);

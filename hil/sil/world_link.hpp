@@ -34,14 +34,18 @@ class WorldLink {
 
   explicit WorldLink(sim::World& world);
 
-  /// The motion commands to send (a scenario's control.commands, ascending atS): each goes as
-  /// one ControlCommand frame with the sensor frames of the first tick at or after its time.
+  /// The motion commands to send (a scenario's control.commands), in list order: each goes as
+  /// one ControlCommand frame with the sensor frames of the first tick at or after its time (or,
+  /// with atRouteM, at which the robot has reached that route distance) once those before it
+  /// have gone.
   void setControlSchedule(const std::vector<sim::ScheduledCommand>& schedule);
   /// Simulated time (ms) each scheduled command was sent at, in schedule order; empty: not yet.
   const std::vector<uint32_t>& controlCommandSentMs() const { return commandSentMs_; }
 
   /// Encodes one scheduled command (speed rounded to mm/s). False if a value is out of range.
   static bool toFrame(const sim::ScheduledCommand& command, protocol::Frame& frame);
+  /// Whether `command` is to go now: its time has come, or (atRouteM) the robot got there.
+  bool isDue(const sim::ScheduledCommand& command, uint32_t nowMs) const;
 
   /// Appends the frames the rig sends at the start of the tick at `nowMs`.
   void sensorFrames(uint32_t nowMs, std::vector<protocol::Frame>& out);

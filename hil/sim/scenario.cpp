@@ -19,10 +19,21 @@ constexpr double kMetresPerInch = 0.0254;
 constexpr double kMaxSightM = 100.0;
 /// Longest schedule a scenario may describe: a day of simulated time.
 constexpr double kMaxScheduleS = 86400.0;
+/// Longest route distance a position-placed command may name.
+constexpr double kMaxRouteM = 100000.0;
 /// The ControlCommand frame's set-point ranges (hil/protocol/frames.hpp).
 constexpr double kMaxCommandSpeedMps = 1.5;
 constexpr long long kMaxTurnAngleDeg = 180;
 constexpr long long kMaxTurnAzimuthDeg = 180;
+/// The frame carries the diameter in 10 bits of mm (up to 40 in) and the centreline radius in
+/// 6 bits of eighths of a diameter.
+/// The scenario takes the diameters its segments may have.
+constexpr double kMinPipeDiameterIn = 9.0;
+constexpr double kMaxPipeDiameterIn = 22.0;
+constexpr double kTurnRadiusStepDiameters = 0.125;
+/// The robot image refuses a centreline tighter than this (apps/robot/motion_command_frame.hpp).
+constexpr double kMinTurnRadiusDiameters = 0.5;
+constexpr double kMaxTurnRadiusDiameters = 63 * kTurnRadiusStepDiameters;
 
 // Refuses keys other than `allowed` in a mapping: a misspelt optional field would otherwise be
 // ignored silently and change what a run measures.
@@ -56,15 +67,32 @@ ControlPhase readPhase(const YamlFields& f, const YAML::Node& map, const std::st
 
 ScheduledCommand readCommand(const YamlFields& f, const YAML::Node& node, const std::string& path) {
   f.requireMap(node, path);
-  requireKnownKeys(f, node, path, {"atS", "phase", "speedMps", "turnAngleDeg", "turnAzimuthDeg"});
+  requireKnownKeys(f, node, path,
+                   {"atS", "atRouteM", "phase", "speedMps", "turnAngleDeg", "turnAzimuthDeg",
+                    "pipeDiameterIn", "turnRadiusDiameters"});
   ScheduledCommand c;
   c.line = node.Mark().line + 1;
-  c.atS = f.number(node, path, "atS", 0.0, kMaxScheduleS);
   c.phase = readPhase(f, node, path);
+  if (f.has(node, "atRouteM")) {
+    // A fitting is a place: the rig stands in for the navigator and sends the turn when the
+    // robot gets there. The other phases are timed.
+    if (f.has(node, "atS")) {
+      f.fail(node["atRouteM"], node, YamlFields::join(path, "atRouteM"),
+             "give atS or atRouteM, not both");
+    }
+    if (c.phase != ControlPhase::Turn) {
+      f.fail(node["atRouteM"], node, YamlFields::join(path, "atRouteM"),
+             "only a turn command is placed by position; time the others with atS");
+    }
+    c.atRouteM = f.number(node, path, "atRouteM", 0.0, kMaxRouteM);
+  } else {
+    c.atS = f.number(node, path, "atS", 0.0, kMaxScheduleS);
+  }
   // Each phase takes exactly its own set-points; a stray one is a mistake in the file.
   const bool isTrack = c.phase == ControlPhase::TrackSpeed;
   const bool isTurn = c.phase == ControlPhase::Turn;
-  for (const char* key : {"speedMps", "turnAngleDeg", "turnAzimuthDeg"}) {
+  for (const char* key :
+       {"speedMps", "turnAngleDeg", "turnAzimuthDeg", "pipeDiameterIn", "turnRadiusDiameters"}) {
     const bool belongs = std::string(key) == "speedMps" ? isTrack : isTurn;
     if (!belongs && f.has(node, key)) {
       f.fail(node[key], node, YamlFields::join(path, key),
@@ -78,6 +106,16 @@ ScheduledCommand readCommand(const YamlFields& f, const YAML::Node& node, const 
     c.turnAngleDeg = static_cast<int>(f.integer(node, path, "turnAngleDeg", 0, kMaxTurnAngleDeg));
     c.turnAzimuthDeg = static_cast<int>(
         f.integer(node, path, "turnAzimuthDeg", -kMaxTurnAzimuthDeg, kMaxTurnAzimuthDeg));
+    // Required: a turn on the geometry of the previous fitting would be a silent mistake.
+    c.pipeDiameterIn =
+        f.number(node, path, "pipeDiameterIn", kMinPipeDiameterIn, kMaxPipeDiameterIn);
+    c.turnRadiusDiameters = f.number(node, path, "turnRadiusDiameters", kMinTurnRadiusDiameters,
+                                     kMaxTurnRadiusDiameters);
+    const double steps = c.turnRadiusDiameters / kTurnRadiusStepDiameters;
+    if (std::fabs(steps - std::round(steps)) > 1e-9) {
+      f.fail(node["turnRadiusDiameters"], node, YamlFields::join(path, "turnRadiusDiameters"),
+             "must be a multiple of 0.125 (the ControlCommand frame's resolution)");
+    }
   }
   return c;
 }
@@ -95,10 +133,15 @@ ControlSpec readControl(const YamlFields& f, const YAML::Node& root) {
   if (commands.size() == 0) {
     f.fail(commands, node, "control.commands", "needs at least one command");
   }
+  std::optional<double> lastTimedAtS;
   for (std::size_t i = 0; i < commands.size(); ++i) {
     const std::string path = YamlFields::index("control.commands", i);
     const ScheduledCommand c = readCommand(f, commands[i], path);
-    if (!spec.commands.empty() && c.atS <= spec.commands.back().atS) {
+    if (c.atRouteM) {
+      spec.commands.push_back(c);
+      continue;
+    }
+    if (lastTimedAtS && c.atS <= *lastTimedAtS) {
       f.fail(commands[i]["atS"], commands[i], YamlFields::join(path, "atS"),
              "commands must be in strictly ascending atS order");
     }
@@ -106,6 +149,7 @@ ControlSpec readControl(const YamlFields& f, const YAML::Node& root) {
       f.fail(commands[i]["atS"], commands[i], YamlFields::join(path, "atS"),
              "at or after control.durationS: it would never be sent");
     }
+    lastTimedAtS = c.atS;
     spec.commands.push_back(c);
   }
   auto isEvaluable = [](const ScheduledCommand& c) {
@@ -116,7 +160,19 @@ ControlSpec readControl(const YamlFields& f, const YAML::Node& root) {
       spec.evaluatedCommand = static_cast<int>(i);
     }
   }
+  // The default steady-state window is the second half of the evaluated command's interval,
+  // whose end is unknown before the run when the next command waits for a position.
+  auto endsAtAPosition = [&spec]() {
+    const std::size_t next = static_cast<std::size_t>(spec.evaluatedCommand) + 1;
+    return spec.evaluatedCommand >= 0 && next < spec.commands.size() &&
+           spec.commands[next].atRouteM.has_value();
+  };
   if (!f.has(node, "metrics")) {
+    if (endsAtAPosition()) {
+      f.fail(node, "control",
+             "needs metrics.steadyStateToS: the command after the evaluated one "
+             "is placed by position (atRouteM)");
+    }
     return spec;
   }
   const YAML::Node metrics = node["metrics"];
@@ -150,6 +206,10 @@ ControlSpec readControl(const YamlFields& f, const YAML::Node& root) {
       f.fail(metrics["steadyStateToS"], metrics, YamlFields::join(path, "steadyStateToS"),
              "the steady-state window must not be empty");
     }
+  } else if (endsAtAPosition()) {
+    f.fail(metrics, path,
+           "needs steadyStateToS: the command after the evaluated one is placed "
+           "by position (atRouteM)");
   }
   spec.speedBandFraction = f.numberOr(metrics, path, "speedBandFraction", 0.10, 0.0, 1.0);
   spec.speedBandMps = f.numberOr(metrics, path, "speedBandMps", 0.02, 0.0, kMaxCommandSpeedMps);

@@ -34,12 +34,16 @@ const char* toString(ControlPhase phase);
 
 /// One entry of the scenario's `control.commands`: sent to the firmware at `atS`.
 struct ScheduledCommand {
-  double atS = 0.0;  ///< simulated time the rig sends it, >= 0, strictly ascending in a schedule
+  double atS = 0.0;  ///< simulated time the rig sends it, >= 0, ascending among timed commands
+  /// Instead of atS (turn commands only): sent when the robot's route distance reaches it, m.
+  std::optional<double> atRouteM;
   ControlPhase phase = ControlPhase::Idle;
-  double speedMps = 0.0;   ///< TrackSpeed set-point, -1.5..1.5 m/s, sent in whole mm/s
-  int turnAngleDeg = 0;    ///< Turn: the fitting's angle, 0..180
-  int turnAzimuthDeg = 0;  ///< Turn: about the pipe axis from up towards the right, -180..180
-  int line = 0;            ///< where it is in the file
+  double speedMps = 0.0;        ///< TrackSpeed set-point, -1.5..1.5 m/s, sent in whole mm/s
+  int turnAngleDeg = 0;         ///< Turn: the fitting's angle, 0..180
+  int turnAzimuthDeg = 0;       ///< Turn: about the pipe axis from up towards the right, -180..180
+  double pipeDiameterIn = 0.0;  ///< Turn: the pipe's inner diameter at the fitting, 9..22 in
+  double turnRadiusDiameters = 0.0;  ///< Turn: the fitting's centreline radius, 0.5..7.875 D
+  int line = 0;                      ///< where it is in the file
 };
 
 /// The scenario's `control` section: the commands and how the SIL judges the response

@@ -132,6 +132,8 @@ class World {
   static RadioEndpoint exchanger(uint16_t rna) { return {RadioRole::Det, rna}; }
 
   GroundTruth groundTruth() const;
+  /// The robot's distance along the route from its start, m (GroundTruth's, without the copy).
+  double routeDistanceM() const { return routeDistanceM_; }
   /// Wheel 1's angle about the travel axis from left toward up, rad (roll is not actuated).
   double rollRad() const { return rollRad_; }
   const std::vector<MissionEntry>& missionMap() const { return scenario_.network.missionMap(); }

@@ -1,9 +1,13 @@
-# hil/tools/plot_run.py — plots SIL runs like the seed paper's Fig. 19: speed, phi, psi vs time.
+# hil/tools/plot_run.py — plots SIL runs like the seed paper's Fig. 19: speed, phi, psi vs time,
+# and the rotation through a fitting when a run turned.
 # SPDX-License-Identifier: Apache-2.0
 """Fig. 19-style plots of software-in-the-loop runs.
 
 Reads the `trajectory.csv` of one or more `pipenav-sil --csv DIR` runs (a directory or the CSV
-itself) and writes one PNG with three panels sharing the time axis. With `--report` (the run's
+itself) and writes one PNG with three panels sharing the time axis, four when a run passed a
+fitting: then the last panel is the rotation about the turn axis, the body's (solid) against the
+pipe centreline's at the robot's position (dashed), from the CSV's `turn_rotation_deg` and
+`pipe_rotation_deg`. With `--report` (the run's
 `--json` file, one per run, in the same order) the speed set-point, the steady-state window and
 the attitude band of the report's `control` section are drawn too. phi and psi are the world
 model's (phi about z, psi about y; docs/sil.md, "Control metrics").
@@ -56,6 +60,12 @@ def read_trajectory(path: Path) -> Dict[str, List[float]]:
     return columns
 
 
+def has_turn(run: Dict[str, List[float]]) -> bool:
+    """True when the run passed a fitting: its CSV has turn rotations that are not all empty."""
+    return all(name in run and not all(math.isnan(v) for v in run[name])
+               for name in ("turn_rotation_deg", "pipe_rotation_deg"))
+
+
 def read_control(report: Path) -> Dict[str, Any]:
     """The `control` section of a SIL JSON report (empty when the report has none)."""
     with open(report) as f:
@@ -70,12 +80,21 @@ def plot_runs(
     title: str = "",
 ) -> Path:
     """Writes the Fig. 19-style PNG of `runs` (one line per run in each panel) to `output`."""
-    figure, (speed_ax, phi_ax, psi_ax) = plt.subplots(3, 1, sharex=True, figsize=(8.0, 8.0))
+    turned = [run for run in runs if has_turn(run)]
+    panels = 4 if turned else 3
+    figure, axes = plt.subplots(panels, 1, sharex=True, figsize=(8.0, 10.5 if turned else 8.0))
+    speed_ax, phi_ax, psi_ax = axes[:3]
+    rotation_ax = axes[3] if turned else None
     for index, (run, label) in enumerate(zip(runs, labels)):
         colour = f"C{index % 10}"
         speed_ax.plot(run["time_s"], run["speed_mps"], color=colour, label=label)
         phi_ax.plot(run["time_s"], run["phi_deg"], color=colour, label=label)
         psi_ax.plot(run["time_s"], run["psi_deg"], color=colour, label=label)
+        if rotation_ax is not None and has_turn(run):
+            rotation_ax.plot(run["time_s"], run["turn_rotation_deg"], color=colour,
+                             label=f"{label} body")
+            rotation_ax.plot(run["time_s"], run["pipe_rotation_deg"], color=colour,
+                             linestyle="--", linewidth=1.0, label=f"{label} pipe")
         setpoint = run.get("speed_setpoint_mps", [])
         if setpoint and not all(math.isnan(v) for v in setpoint):
             speed_ax.plot(run["time_s"], setpoint, color=colour, linestyle="--",
@@ -94,8 +113,11 @@ def plot_runs(
     speed_ax.set_ylabel("speed (m/s)")
     phi_ax.set_ylabel("phi, about z (deg)")
     psi_ax.set_ylabel("psi, about y (deg)")
-    psi_ax.set_xlabel("time (s)")
-    for ax in (speed_ax, phi_ax, psi_ax):
+    if rotation_ax is not None:
+        rotation_ax.set_ylabel("rotation about\nthe turn axis (deg)")
+        rotation_ax.legend(loc="lower right", fontsize="small")
+    axes[-1].set_xlabel("time (s)")
+    for ax in axes:
         ax.grid(True, linewidth=0.5, alpha=0.5)
     speed_ax.legend(loc="lower right", fontsize="small")
     if title:

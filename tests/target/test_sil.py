@@ -122,8 +122,9 @@ def test_table3_scenario_reports_control_metrics(tmp_path):
     assert report["sim_time_s"] == 20 and report["stop_reason"] == "time limit"
     control = report["control"]
     assert control["commands"] == [{
-        "at_s": 0, "phase": "trackSpeed", "speed_mps": 0.2, "turn_angle_deg": 0,
-        "turn_azimuth_deg": 0, "sent_at_s": 0,
+        "at_s": 0, "at_route_m": None, "phase": "trackSpeed", "speed_mps": 0.2,
+        "turn_angle_deg": 0, "turn_azimuth_deg": 0, "pipe_diameter_in": 0,
+        "turn_radius_diameters": 0, "sent_at_s": 0,
     }]
     assert control["evaluated_command"] == 0
     assert control["speed_setpoint_mps"] == pytest.approx(0.2)
@@ -179,7 +180,8 @@ control:
   commands:
     - {{atS: 0.0, phase: trackSpeed, speedMps: 0.25}}
     - {{atS: 0.4, phase: holdStill}}
-    - {{atS: 0.7004, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: -90}}
+    - {{atS: 0.7004, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: -90, pipeDiameterIn: 14,
+        turnRadiusDiameters: 1.5}}
     - {{atS: 1.2, phase: idle}}
   metrics: {{command: 1}}
 """
@@ -245,3 +247,37 @@ def test_plot_run_writes_a_fig19_style_png(tmp_path):
         capture_output=True, text=True, timeout=60, cwd=ROOT,
     )
     assert bad.returncode == 2 and "plot_run:" in bad.stderr
+
+
+def test_plot_run_adds_the_rotation_through_a_fitting(tmp_path):
+    """A run through a bend gets a fourth panel: the body's rotation about the turn axis against
+    the pipe's, from the CSV's turn columns (empty before the fitting, the bend's angle after)."""
+    pytest.importorskip("matplotlib")
+    run_report(tmp_path, "turn-bend90-pipe9", "--csv", str(tmp_path / "turn"))
+    with open(tmp_path / "turn" / "trajectory.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert rows[0]["turn_rotation_deg"] == "" and rows[0]["pipe_rotation_deg"] == ""
+    assert float(rows[-1]["pipe_rotation_deg"]) == 90.0
+    assert abs(float(rows[-1]["turn_rotation_deg"]) - 90.0) < 2.0
+    out = tmp_path / "turn.png"
+    proc = subprocess.run(
+        ["/usr/bin/python3", str(PLOT_RUN), str(out), str(tmp_path / "turn")],
+        capture_output=True, text=True, timeout=120, cwd=ROOT,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert png_size(out) == (800, 1050), "four panels"
+
+
+def test_a_turn_placed_by_position_goes_when_the_robot_gets_there(tmp_path):
+    """`atRouteM`: the rig sends the turn in the first millisecond at which the ground-truth route
+    distance has reached the fitting (2.0 m in turn-bend90), not at a time."""
+    report = run_report(tmp_path, "turn-bend90", "--csv", str(tmp_path / "log"))
+    turn = report["control"]["commands"][1]
+    assert turn["phase"] == "turn" and turn["at_s"] is None and turn["at_route_m"] == 2.0
+    sent_s = turn["sent_at_s"]
+    assert sent_s is not None
+    with open(tmp_path / "log" / "trajectory.csv", newline="") as f:
+        rows = [(float(r["time_s"]), float(r["route_distance_m"])) for r in csv.DictReader(f)]
+    before = [m for t, m in rows if t < sent_s - 1e-9]
+    after = [m for t, m in rows if t >= sent_s - 1e-9]
+    assert before[-1] < 2.0 <= after[0] + 1e-9, (before[-1], after[0])

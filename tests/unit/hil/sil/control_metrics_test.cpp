@@ -49,6 +49,21 @@ TEST(SilControlMetricsWindow, DefaultsAreTheSecondHalfOfTheIntervalAndTheLargerS
   EXPECT_FALSE(metricWindow(spec, 20.0).has_value());
 }
 
+TEST(SilControlMetricsWindow, ANextCommandPlacedByPositionLeavesTheEndToTheGivenWindow) {
+  sim::ControlSpec spec = trackSpeedAt(0.0, 0.15);
+  sim::ScheduledCommand turn;
+  turn.atRouteM = 2.0;  // its atS (0) is not a time: the interval does not end there
+  turn.phase = sim::ControlPhase::Turn;
+  spec.commands.push_back(turn);
+  spec.steadyStateFromS = 5.0;
+  spec.steadyStateToS = 10.0;
+  const auto w = metricWindow(spec, 25.0);
+  ASSERT_TRUE(w.has_value());
+  EXPECT_DOUBLE_EQ(w->intervalEndS, 25.0);
+  EXPECT_DOUBLE_EQ(w->steadyFromS, 5.0);
+  EXPECT_DOUBLE_EQ(w->steadyToS, 10.0);
+}
+
 TEST(SilControlMetricsWindow, AGivenWindowEndsWithTheRun) {
   sim::ControlSpec spec = trackSpeedAt(0.0, 0.1);
   spec.steadyStateFromS = 10.0;

@@ -220,7 +220,8 @@ TEST(SimScenarioControlTest, EveryPhaseWithItsSetPointsAndTheDefaults) {
     - {atS: 0.5, phase: idle}
     - {atS: 1.0, phase: trackSpeed, speedMps: -0.25}
     - {atS: 6.0, phase: holdStill}
-    - {atS: 9.0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: -90}
+    - {atS: 9.0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: -90, pipeDiameterIn: 9,
+       turnRadiusDiameters: 0.75}
 )");
   ASSERT_TRUE(sc.control.has_value());
   const ControlSpec& spec = *sc.control;
@@ -233,6 +234,8 @@ TEST(SimScenarioControlTest, EveryPhaseWithItsSetPointsAndTheDefaults) {
   EXPECT_EQ(spec.commands[3].phase, ControlPhase::Turn);
   EXPECT_EQ(spec.commands[3].turnAngleDeg, 90);
   EXPECT_EQ(spec.commands[3].turnAzimuthDeg, -90);
+  EXPECT_DOUBLE_EQ(spec.commands[3].pipeDiameterIn, 9.0);
+  EXPECT_DOUBLE_EQ(spec.commands[3].turnRadiusDiameters, 0.75);
   EXPECT_EQ(spec.commands[3].line, 15);
   // Defaults: no duration, the first speed-holding command is evaluated, 10 % / 0.02 m/s, 2 deg.
   EXPECT_FALSE(spec.durationS.has_value());
@@ -248,10 +251,30 @@ TEST(SimScenarioControlTest, EveryPhaseWithItsSetPointsAndTheDefaults) {
 TEST(SimScenarioControlTest, NoControlSectionAndATurnOnlyScheduleEvaluateNothing) {
   EXPECT_FALSE(test::loadTextOrFail(kControlNetwork).control.has_value());
   const Scenario sc = test::loadTextOrFail(std::string(kControlNetwork) + R"(control:
-  commands: [{atS: 0, phase: turn, turnAngleDeg: 45, turnAzimuthDeg: 0}]
+  commands: [{atS: 0, phase: turn, turnAngleDeg: 45, turnAzimuthDeg: 0, pipeDiameterIn: 14,
+              turnRadiusDiameters: 1.5}]
 )");
   ASSERT_TRUE(sc.control.has_value());
   EXPECT_EQ(sc.control->evaluatedCommand, -1);
+}
+
+TEST(SimScenarioControlTest, ATurnPlacedByPositionNeedsTheWindowsEnd) {
+  const Scenario sc = test::loadTextOrFail(std::string(kControlNetwork) + R"(control:
+  commands:
+    - {atS: 0, phase: trackSpeed, speedMps: 0.15}
+    - {atRouteM: 2.0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 90, pipeDiameterIn: 14,
+       turnRadiusDiameters: 1.5}
+    - {atS: 30, phase: idle}
+  metrics: {steadyStateFromS: 5, steadyStateToS: 10}
+)");
+  ASSERT_TRUE(sc.control.has_value());
+  const ControlSpec& spec = *sc.control;
+  ASSERT_EQ(spec.commands.size(), 3U);
+  EXPECT_FALSE(spec.commands[0].atRouteM.has_value());
+  ASSERT_TRUE(spec.commands[1].atRouteM.has_value());
+  EXPECT_DOUBLE_EQ(*spec.commands[1].atRouteM, 2.0);
+  EXPECT_FALSE(spec.commands[2].atRouteM.has_value());
+  EXPECT_EQ(spec.steadyStateToS, 10.0);
 }
 
 TEST(SimScenarioControlTest, MetricsNameTheEvaluatedCommand) {
@@ -311,8 +334,43 @@ INSTANTIATE_TEST_SUITE_P(
                       "    - {atS: 0, phase: turn, turnAngleDeg: 90.5, turnAzimuthDeg: 0}\n",
                       12, "control.commands[0].turnAngleDeg", "expected an integer"},
         BrokenControl{"control:\n  commands:\n"
+                      "    - {atS: 0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0}\n",
+                      12, "control.commands[0].pipeDiameterIn", "missing"},
+        BrokenControl{"control:\n  commands:\n"
+                      "    - {atS: 0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
+                      "       pipeDiameterIn: 30, turnRadiusDiameters: 1.5}\n",
+                      13, "control.commands[0].pipeDiameterIn", "outside [9, 22]"},
+        BrokenControl{"control:\n  commands:\n"
+                      "    - {atS: 0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
+                      "       pipeDiameterIn: 14}\n",
+                      12, "control.commands[0].turnRadiusDiameters", "missing"},
+        BrokenControl{"control:\n  commands:\n"
+                      "    - {atS: 0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
+                      "       pipeDiameterIn: 14, turnRadiusDiameters: 0.7}\n",
+                      13, "control.commands[0].turnRadiusDiameters", "multiple of 0.125"},
+        BrokenControl{"control:\n  commands:\n"
+                      "    - {atS: 0, phase: trackSpeed, speedMps: 0.2, pipeDiameterIn: 14}\n",
+                      12, "control.commands[0].pipeDiameterIn",
+                      "not a set-point of phase trackSpeed"},
+        BrokenControl{"control:\n  commands:\n"
                       "    - {atS: 0, phase: idle, turnAzimuthDeg: 0}\n",
                       12, "control.commands[0].turnAzimuthDeg", "not a set-point of phase idle"},
+        BrokenControl{"control:\n  commands:\n    - {atRouteM: 1, phase: holdStill}\n", 12,
+                      "control.commands[0].atRouteM", "only a turn command is placed by position"},
+        BrokenControl{
+            "control:\n  commands:\n"
+            "    - {atS: 0, atRouteM: 1, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
+            "       pipeDiameterIn: 14, turnRadiusDiameters: 1.5}\n",
+            12, "control.commands[0].atRouteM", "not both"},
+        BrokenControl{"control:\n  commands:\n    - {atS: 0, phase: trackSpeed, speedMps: 0.1}\n"
+                      "    - {atRouteM: 1, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
+                      "       pipeDiameterIn: 14, turnRadiusDiameters: 1.5}\n",
+                      11, "control", "needs metrics.steadyStateToS"},
+        BrokenControl{"control:\n  commands:\n    - {atS: 0, phase: trackSpeed, speedMps: 0.1}\n"
+                      "    - {atRouteM: 1, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
+                      "       pipeDiameterIn: 14, turnRadiusDiameters: 1.5}\n"
+                      "  metrics: {steadyStateFromS: 1}\n",
+                      15, "control.metrics", "needs steadyStateToS"},
         BrokenControl{"control:\n  durationS: 5\n  commands:\n    - {atS: 5, phase: idle}\n", 13,
                       "control.commands[0].atS", "never be sent"},
         BrokenControl{"control:\n  commands:\n    - {atS: 0, phase: idle}\n"
@@ -322,7 +380,8 @@ INSTANTIATE_TEST_SUITE_P(
                       "  metrics: {command: 1}\n",
                       13, "control.metrics.command", "outside [0, 0]"},
         BrokenControl{"control:\n  commands:\n    - {atS: 0, phase: turn, turnAngleDeg: 45, "
-                      "turnAzimuthDeg: 0}\n  metrics: {attitudeBandDeg: 3}\n",
+                      "turnAzimuthDeg: 0, pipeDiameterIn: 14, turnRadiusDiameters: 1.5}\n"
+                      "  metrics: {attitudeBandDeg: 3}\n",
                       13, "control.metrics", "no trackSpeed or holdStill"},
         BrokenControl{"control:\n  commands:\n    - {atS: 2, phase: holdStill}\n"
                       "  metrics: {steadyStateFromS: 1}\n",

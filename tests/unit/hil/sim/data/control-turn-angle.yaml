@@ -13,4 +13,5 @@ route:
 control:
   commands:
     - {atS: 0.0, phase: trackSpeed, speedMps: 0.2}
-    - {atS: 3.0, phase: turn, turnAngleDeg: 200, turnAzimuthDeg: 90}
+    - {atS: 3.0, phase: turn, turnAngleDeg: 200, turnAzimuthDeg: 90, pipeDiameterIn: 14,
+       turnRadiusDiameters: 1.5}
