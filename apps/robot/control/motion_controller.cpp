@@ -285,9 +285,16 @@ void MotionController::stepTurn(float wheelSetpointRadPerS[3]) {
   turnRateRadPerS_ += clampF(plannedRate - turnRateRadPerS_, -slewRadPerS, slewRadPerS);
   const float rateCommand =
       turnRateRadPerS_ + config_.turnRotationGainPerS * (planned - turnRotationRad_);
+  // The tilt out of the turn plane (the part of (psi, phi) across the turn axis) is steered back
+  // to zero at the same rate gain: the pipe does not turn that way.
+  const float inPlane = turnAxisY_ * observer_.psiRad() + turnAxisZ_ * observer_.phiRad();
+  const float acrossY = observer_.psiRad() - inPlane * turnAxisY_;
+  const float acrossZ = observer_.phiRad() - inPlane * turnAxisZ_;
+  const float rateY = turnAxisY_ * rateCommand - config_.turnRotationGainPerS * acrossY;
+  const float rateZ = turnAxisZ_ * rateCommand - config_.turnRotationGainPerS * acrossZ;
   // Wheel i's contact speed is v + R_c (omega_y sin(gamma_i) - omega_z cos(gamma_i)).
-  const float rcY = contactRadiusM_ * turnAxisY_ * rateCommand;
-  const float rcZ = contactRadiusM_ * turnAxisZ_ * rateCommand;
+  const float rcY = contactRadiusM_ * rateY;
+  const float rcZ = contactRadiusM_ * rateZ;
   const float v = rampSpeedMps_;
   wheelSetpointRadPerS[0] = (v - rcZ) * inverseWheelRadiusPerM_;
   wheelSetpointRadPerS[1] = (v + kSqrt3Over2 * rcY + 0.5f * rcZ) * inverseWheelRadiusPerM_;

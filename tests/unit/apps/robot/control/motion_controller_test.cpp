@@ -194,6 +194,35 @@ TEST(MotionControllerTest, TurnWheelSetPointsFollowTheRobotModelDifferential) {
   EXPECT_GT(c.turnRotationRad(), 0.2f);
 }
 
+// The turn about +z (azimuth 0, wheel 1 on top) with the body tilting about y, across the turn
+// axis: the pipe does not turn that way, so the wheels 2 and 3 (which make rotation about y)
+// get a differential that turns the tilt back, of the opposite sign for the opposite tilt.
+TEST(MotionControllerTest, TurnSteersATiltAcrossTheTurnAxisBack) {
+  auto differentialAfterTilt = [](float tiltRateYRadPerS) {
+    MotionController c;
+    ControlInputs in = restingInputs();
+    c.step(in, kDt);
+    for (float& w : in.wheelRadPerS) {
+      w = 0.15f / 0.03f;
+    }
+    in.command = MotionCommand{MotionPhase::Turn, 0.15f, 0.5f * kPi, 0.0f};
+    ControlOutputs out = c.step(in, kDt);
+    for (int k = 0; k < 100; ++k) {
+      in.gyroRadPerS[1] = tiltRateYRadPerS;
+      in.gyroRadPerS[2] = 0.15f / 0.5334f;
+      out = c.step(in, kDt);
+    }
+    EXPECT_EQ(out.phase, MotionPhase::Turn);
+    return out.duty[1] - out.duty[2];
+  };
+  const float none = differentialAfterTilt(0.0f);
+  const float positive = differentialAfterTilt(0.1f);
+  const float negative = differentialAfterTilt(-0.1f);
+  EXPECT_NEAR(none, 0.0f, 1e-3f);
+  EXPECT_LT(positive, -0.01f) << "psi > 0 is turned back by rotating about -y";
+  EXPECT_GT(negative, 0.01f);
+}
+
 TEST(MotionControllerTest, TurnThatCannotCompleteFaultsAfterItsBoundAndIdleClearsIt) {
   MotionController c;
   ControlInputs in = restingInputs();
