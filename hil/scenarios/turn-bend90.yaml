@@ -1,11 +1,12 @@
-# hil/scenarios/turn-bend90.yaml — the turn phase through a 90-degree bend (paper V.B, Fig. 21/22).
+# hil/scenarios/turn-bend90.yaml — the turn phase, a 90-degree bend in a 14-in pipe
+# (paper V.B, Fig. 21/22).
 # SPDX-License-Identifier: Apache-2.0
 #
 # 14-in pipe, dry: 2 m straight, a 90-degree bend to the left (1.5 D centreline), 3 m straight.
-# The robot tracks 0.15 m/s; the turn command comes at 10 s, when it reaches the bend (start
-# offset 0.5 m, 1.5 m at 0.15 m/s plus the ramp). The azimuth is -90 deg: left, measured from up
-# towards the robot's right. Until a navigator places the command by position, this timing is
-# the scenario's. Asserted in tests/target/test_control_sil.py.
+# The robot tracks 0.15 m/s from 0.5 m; the turn command, with the bend's geometry, goes when
+# the robot reaches the bend (route distance 2.0 m: the rig stands in for the navigator). The
+# azimuth is -90 deg: left, measured from up towards the robot's right. Speed metrics: 5..10 s, in
+# the straight. Asserted in tests/target/test_control_sil.py.
 name: turn-bend90
 seed: 1
 robot:
@@ -26,4 +27,6 @@ control:
   durationS: 25
   commands:
     - {atS: 0.0, phase: trackSpeed, speedMps: 0.15}
-    - {atS: 10.0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: -90}
+    - {atRouteM: 2.0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: -90, pipeDiameterIn: 14,
+       turnRadiusDiameters: 1.5}
+  metrics: {steadyStateFromS: 5, steadyStateToS: 10}

@@ -7,6 +7,7 @@ values are in docs/control.md."""
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 
 import pytest
@@ -81,17 +82,64 @@ def test_phase1_beyond_table3(tmp_path, scenario, speed_mps, settle_s, final_til
     assert abs(truth["phi_deg"]) < final_tilt_deg and abs(truth["psi_deg"]) < final_tilt_deg
 
 
-# The turn phase through 14-in bends (hil/scenarios/turn-bend*.yaml). Measured: every turn
-# succeeded with a rotation error of -5.0 to -5.5 deg, in 2.8 s (45), 5.6 s (90), 8.4 s (135),
-# and the controller went back to phase 1 with no fault.
-@pytest.mark.parametrize("angle_deg,duration_s", [(45, 4.0), (90, 7.5), (135, 11.0)])
-def test_turn_through_a_bend_succeeds_and_returns_to_phase1(tmp_path, angle_deg, duration_s):
-    report, console = run_control(tmp_path, f"turn-bend{angle_deg}")
+# The turn phase (hil/scenarios/turn-*.yaml): bends of 45/90/135 deg (1.5 D) in 9, 14 and 22 in,
+# and tee branches (0.75 D) in 9-15 in, each command carrying its fitting's geometry and sent
+# when the robot reaches the fitting. (scenario, world configuration, angle deg, centreline
+# radius in D, run diameter in). Measured (docs/control.md): every turn succeeded, rotation
+# error at exit -0.5..+0.9 deg in bends and -2.5..-0.5 deg in tees, largest tilt inside 0.9-2.2
+# deg in bends and 4.4-7.7 deg in tees (the branch opening under a wheel), passage time within
+# 5 % of arc / speed, then phase 1 with no fault.
+TURNS = [
+    (f"turn-bend{angle}{'' if d == 14 else f'-pipe{d}'}", f"bend{angle}", angle, 1.5, d)
+    for d in (9, 14, 22) for angle in (45, 90, 135)
+] + [
+    ("turn-tee-pipe9", "teeBranch", 90, 0.75, 9),
+    ("turn-tee-pipe12", "teeBranch", 90, 0.75, 12),
+    ("turn-tee-pipe14-branch10", "teeBranch", 90, 0.75, 14),
+    ("turn-tee-pipe15", "teeBranch", 90, 0.75, 15),
+]
+
+
+@pytest.mark.parametrize("scenario,configuration,angle_deg,radius_d,diameter_in", TURNS)
+def test_turn_through_a_fitting_succeeds_and_returns_to_phase1(
+        tmp_path, scenario, configuration, angle_deg, radius_d, diameter_in):
+    report, console = run_control(tmp_path, scenario)
     assert report["result"] == "pass", report["failures"]
+    turn_command = report["control"]["commands"][1]
+    assert turn_command["pipe_diameter_in"] == diameter_in
+    assert turn_command["turn_radius_diameters"] == radius_d
+    assert turn_command["sent_at_s"] is not None, "the robot reached the fitting"
     turns = report["control"]["turns"]
     assert len(turns) == 1 and turns[0]["outcome"] == "succeeded", turns
-    assert turns[0]["type"] == f"bend{angle_deg}"
-    assert abs(turns[0]["rotation_error_deg"]) < 8.0
-    assert turns[0]["duration_s"] < duration_s
+    assert turns[0]["type"] == configuration
+    is_bend = configuration.startswith("bend")
+    assert abs(turns[0]["rotation_error_deg"]) < (2.0 if is_bend else 4.0), turns
+    assert turns[0]["max_tilt_deg"] < (4.0 if is_bend else 10.0), turns
+    arc_s = math.radians(angle_deg) * radius_d * diameter_in * 0.0254 / 0.15
+    assert turns[0]["duration_s"] < 1.15 * arc_s, "it kept its speed through the fitting"
+    truth = report["ground_truth"]
+    assert abs(truth["phi_deg"]) < 3.0 and abs(truth["psi_deg"]) < 3.0
     last_devices = [line for line in console if line.startswith("devices ")][-1]
-    assert " phase=1 fault=0 " in last_devices, last_devices
+    assert " motors=armed phase=1 fault=0 " in last_devices, last_devices
+
+
+def test_a_turn_on_the_wrong_geometry_is_seen(tmp_path):
+    """The geometry matters: the 9-in tee branch commanded as a 14-in long bend (the image's
+    boot geometry) does not come out aligned, so the test above would see a command that lost
+    its geometry on the way."""
+    text = (ROOT / "hil" / "scenarios" / "turn-tee-pipe9.yaml").read_text()
+    wrong = text.replace("pipeDiameterIn: 9,", "pipeDiameterIn: 14,").replace(
+        "turnRadiusDiameters: 0.75", "turnRadiusDiameters: 1.5")
+    assert wrong != text
+    scenario = tmp_path / "wrong-geometry.yaml"
+    scenario.write_text(wrong)
+    report_path = tmp_path / "report.json"
+    proc = subprocess.run(
+        [str(SIL), str(scenario), "--json", str(report_path), "--console", "/dev/null"],
+        capture_output=True, text=True, timeout=120, cwd=ROOT,
+    )
+    assert proc.returncode == 1 and "the robot jammed" in proc.stderr, proc.stderr
+    report = json.loads(report_path.read_text())
+    assert report["result"] == "fail"
+    turns = report["control"]["turns"]
+    assert len(turns) == 1 and turns[0]["outcome"] == "jammed", turns
