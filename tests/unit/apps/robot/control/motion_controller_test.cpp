@@ -173,16 +173,22 @@ TEST(MotionControllerTest, TurnCompletesOnTheRotationAndReturnsToTrackSpeed) {
   EXPECT_TRUE(out.armBridges);
 }
 
-TEST(MotionControllerTest, TurnWheelSetPointsFollowTheRobotModelDifferential) {
-  // Azimuth 0 (up) with wheel 1 on top (roll 90): the turn axis is +z of B, and wheel 1 (on the
-  // inside of the turn) must roll slower: v1 = v - R_c omega_z.
-  MotionController c;
+// One step of `c` at rest, then the inputs of the wheels rolling at 0.15 m/s with `command`.
+ControlInputs rollingInto(MotionController& c, const MotionCommand& command) {
   ControlInputs in = restingInputs();
   c.step(in, kDt);
   for (float& w : in.wheelRadPerS) {
     w = 0.15f / 0.03f;
   }
-  in.command = MotionCommand{MotionPhase::Turn, 0.15f, 0.5f * kPi, 0.0f};
+  in.command = command;
+  return in;
+}
+
+TEST(MotionControllerTest, TurnWheelSetPointsFollowTheRobotModelDifferential) {
+  // Azimuth 0 (up) with wheel 1 on top (roll 90): the turn axis is +z of B, and wheel 1 (on the
+  // inside of the turn) must roll slower: v1 = v - R_c omega_z.
+  MotionController c;
+  ControlInputs in = rollingInto(c, MotionCommand{MotionPhase::Turn, 0.15f, 0.5f * kPi, 0.0f});
   ControlOutputs out = c.step(in, kDt);
   for (int k = 0; k < 200; ++k) {
     in.gyroRadPerS[2] = 0.15f / 0.5334f;
@@ -200,12 +206,7 @@ TEST(MotionControllerTest, TurnWheelSetPointsFollowTheRobotModelDifferential) {
 TEST(MotionControllerTest, TurnSteersATiltAcrossTheTurnAxisBack) {
   auto differentialAfterTilt = [](float tiltRateYRadPerS) {
     MotionController c;
-    ControlInputs in = restingInputs();
-    c.step(in, kDt);
-    for (float& w : in.wheelRadPerS) {
-      w = 0.15f / 0.03f;
-    }
-    in.command = MotionCommand{MotionPhase::Turn, 0.15f, 0.5f * kPi, 0.0f};
+    ControlInputs in = rollingInto(c, MotionCommand{MotionPhase::Turn, 0.15f, 0.5f * kPi, 0.0f});
     ControlOutputs out = c.step(in, kDt);
     for (int k = 0; k < 100; ++k) {
       in.gyroRadPerS[1] = tiltRateYRadPerS;
@@ -225,12 +226,8 @@ TEST(MotionControllerTest, TurnSteersATiltAcrossTheTurnAxisBack) {
 
 TEST(MotionControllerTest, TurnThatCannotCompleteFaultsAfterItsBoundAndIdleClearsIt) {
   MotionController c;
-  ControlInputs in = restingInputs();
-  c.step(in, kDt);
-  for (float& w : in.wheelRadPerS) {
-    w = 0.15f / 0.03f;
-  }
-  in.command = MotionCommand{MotionPhase::Turn, 0.15f, 0.25f * kPi, -0.5f * kPi};
+  ControlInputs in =
+      rollingInto(c, MotionCommand{MotionPhase::Turn, 0.15f, 0.25f * kPi, -0.5f * kPi});
   ControlOutputs out = c.step(in, kDt);
   const float bound = c.turnTimeoutS();
   int steps = 1;
