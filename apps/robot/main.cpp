@@ -236,12 +236,12 @@ void formatDeviceLines(common::TextBuffer& out, uint8_t index) {
     out.append(" motors=").append(board::Motors::isArmed() ? "armed" : "disarmed");
     out.append(" phase=").appendUnsigned(static_cast<uint8_t>(controlOutputs.phase));
     out.appendField("fault", static_cast<uint8_t>(controlOutputs.fault));
+    out.appendField("commands_refused", refusedCommands);
     out.append(" encoder_invalid=").appendUnsigned(board::Encoder1::invalidTransitions());
     out.append(',').appendUnsigned(board::Encoder2::invalidTransitions());
     out.append(',').appendUnsigned(board::Encoder3::invalidTransitions());
     out.append(" pump=").append(pump.sequencer().isRunning() ? "running" : "idle");
     appendSensor(out, "battery_v", battery, 2);
-    out.appendField("commands_refused", refusedCommands);
   } else {
     out.append("water");
     for (uint8_t i = 0; i < robot::kWaterSensorCount; ++i) {
