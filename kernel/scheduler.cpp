@@ -47,7 +47,11 @@ void SchedulerCore::run() {
     if (hasPendingWork()) {
       port::restoreInterrupts(interruptState);
     } else {
+      // The window ends after the waking interrupt's ISR has returned: the ISR is counted as
+      // idle (docs/kernel.md says why and how large that is).
+      const uint32_t sleepStart = port::cycles();
       port::sleepUntilInterrupt();
+      idleTotalCycles_ += port::cycles() - sleepStart;  // task context only, like its reader
     }
   }
 }
@@ -148,6 +152,7 @@ void SchedulerCore::runTask(uint8_t index, uint32_t releaseTick, bool isPeriodic
 
   ++stats.runs;
   stats.lastCycles = elapsed;
+  stats.totalCycles += elapsed;
   if (elapsed > stats.maxCycles) {
     stats.maxCycles = elapsed;
   }
@@ -192,6 +197,8 @@ KernelStats SchedulerCore::kernelStats() const {
   s.dispatchMaxCycles = dispatchMaxCycles_;
   s.dispatchTotalCycles = dispatchTotalCycles_;
   s.tickPasses = ticksDispatched_;
+  s.idleTotalCycles = idleTotalCycles_;
+  s.nowCycles = port::cycles();
   return s;
 }
 

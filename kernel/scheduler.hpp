@@ -26,6 +26,8 @@ struct TaskStats {
   uint32_t maxCycles;       ///< longest execution time seen
   uint16_t budgetOverruns;  ///< runs longer than budgetUs (saturates)
   uint16_t deadlineMisses;  ///< periodic releases completed at or after the next release
+  uint32_t totalCycles;     ///< sum of all runs' execution times; wraps at 2^32 (268 s), so
+                            ///< use differences of two readings less than 268 s apart
 };
 
 /// Kernel-wide figures.
@@ -37,6 +39,11 @@ struct KernelStats {
   uint32_t dispatchMaxCycles;    ///< worst kernel time of a tick pass, tasks excluded
   uint32_t dispatchTotalCycles;  ///< sum over all tick passes (for the mean)
   uint32_t tickPasses;           ///< tick passes dispatched
+  /// Cycles the run loop spent asleep waiting for an interrupt, from the sleep instruction to
+  /// the return of the interrupt that woke it (so the waking ISR counts as idle: see
+  /// docs/kernel.md). Wraps like totalCycles.
+  uint32_t idleTotalCycles;
+  uint32_t nowCycles;  ///< port::cycles() when the figures were copied (for shares over a period)
 };
 
 /// Per-task bookkeeping the scheduler keeps in RAM beside the const table.
@@ -109,6 +116,7 @@ class SchedulerCore {
   uint32_t dispatchMaxCycles_ = 0;
   uint32_t dispatchTotalCycles_ = 0;
   uint32_t taskCyclesThisPass_ = 0;
+  uint32_t idleTotalCycles_ = 0;
   bool missedThisPass_ = false;
   bool isPassLate_ = false;  // the pass serves a tick older than the latest (catch-up)
 

@@ -18,6 +18,7 @@ void ConsoleService::run() {
   if (++runsSinceReport_ == kReportPeriodTicks / kPeriodTicks) {
     runsSinceReport_ = 0;
     report_.begin();
+    return;  // the snapshot's divisions and the kernel line's stack scan in separate runs
   }
   if (console_.isIdle() && report_.hasMore()) {
     report_.formatNext(console_.line());

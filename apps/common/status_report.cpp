@@ -10,7 +10,14 @@ namespace common {
 
 namespace {
 constexpr uint32_t kCyclesPerUs = kernel::port::kCyclesPerSecond / 1000000UL;
+
+// " key=12.3" from tenths of a percent.
+void appendTenthsField(TextBuffer& out, const char* key, uint16_t tenths) {
+  out.append(' ').append(key).append('=').appendUnsigned(tenths / 10U);
+  out.append('.').append(static_cast<char>('0' + tenths % 10U));
 }
+
+}  // namespace
 
 void formatBanner(TextBuffer& out, const char* app, const char* board, uint8_t resetFlags,
                   uint16_t lastAssertId) {
@@ -26,6 +33,61 @@ void StatusReport::begin() {
     ++restarted_;
   }
   nextLine_ = 0;
+  takeCpuSnapshot();
+}
+
+// Runs in task context, where no other task is part-way through a run and no sleep is in
+// progress. Differences are modulo 2^32, exact for report periods under 268 s.
+void StatusReport::takeCpuSnapshot() {
+  const kernel::KernelStats k = scheduler_.kernelStats();
+  periodCycles_ = k.nowCycles - previousNowCycles_;
+  // cycles * 1000 must fit 32 bits: both sides of the ratio lose the same low bits (2 for a
+  // 1-s period), which keeps tenths() monotonic and superadditive.
+  periodShift_ = 0;
+  while ((periodCycles_ >> periodShift_) > UINT32_MAX / 1000U) {
+    ++periodShift_;
+  }
+  const uint32_t idleCycles = k.idleTotalCycles - previousIdleCycles_;
+  idleTenths_ = tenths(idleCycles);
+  dispatchTenths_ = tenths(k.dispatchTotalCycles - previousDispatchCycles_);
+  previousNowCycles_ = k.nowCycles;
+  previousIdleCycles_ = k.idleTotalCycles;
+  previousDispatchCycles_ = k.dispatchTotalCycles;
+  uint32_t tasksCycles = 0;
+  for (uint8_t i = 0; i < scheduler_.taskCount(); ++i) {
+    const uint32_t total = scheduler_.taskStats(i).totalCycles;
+    taskCycles_[i] = total - previousTaskCycles_[i];
+    previousTaskCycles_[i] = total;
+    tasksCycles += taskCycles_[i];
+  }
+  tasksTenths_ = tenths(tasksCycles);
+}
+
+// Rounded down, so that shares of disjoint times never add up to more than their union's, and
+// busy = 1000 - idle is the idle share rounded up.
+uint16_t StatusReport::tenths(uint32_t cycles) const {
+  const uint32_t period = periodCycles_ >> periodShift_;
+  const uint32_t part = cycles >> periodShift_;
+  if (period == 0) {
+    return 0;
+  }
+  if (part >= period) {
+    return 1000U;
+  }
+  return static_cast<uint16_t>(part * 1000U / period);
+}
+
+void StatusReport::formatCpuLine(TextBuffer& out) const {
+  const uint16_t busyTenths = static_cast<uint16_t>(1000U - idleTenths_);
+  const uint16_t accounted = static_cast<uint16_t>(tasksTenths_ + dispatchTenths_);
+  out.append("cpu");
+  out.appendField("period_ms", periodCycles_ / (kernel::port::kCyclesPerSecond / 1000UL));
+  appendTenthsField(out, "busy_pct", busyTenths);
+  appendTenthsField(out, "idle_pct", idleTenths_);
+  appendTenthsField(out, "tasks_pct", tasksTenths_);
+  appendTenthsField(out, "dispatch_pct", dispatchTenths_);
+  appendTenthsField(out, "other_pct",
+                    accounted < busyTenths ? static_cast<uint16_t>(busyTenths - accounted) : 0U);
 }
 
 void StatusReport::formatNext(TextBuffer& out) {
@@ -48,6 +110,7 @@ void StatusReport::formatNext(TextBuffer& out) {
     out.appendField("last_cyc", k.dispatchLastCycles);
     out.appendField("max_cyc", k.dispatchMaxCycles);
     out.appendField("mean_cyc", k.tickPasses == 0 ? 0 : k.dispatchTotalCycles / k.tickPasses);
+    appendTenthsField(out, "cpu_pct", dispatchTenths_);
   } else if (nextLine_ < kFirstTaskLine + scheduler_.taskCount()) {
     const uint8_t index = static_cast<uint8_t>(nextLine_ - kFirstTaskLine);
     const kernel::TaskSpec& spec = scheduler_.task(index);
@@ -59,9 +122,11 @@ void StatusReport::formatNext(TextBuffer& out) {
     out.appendField("budget_us", spec.budgetUs);
     out.appendField("budget_overruns", s.budgetOverruns);
     out.appendField("deadline_misses", s.deadlineMisses);
+    appendTenthsField(out, "cpu_pct", tenths(taskCycles_[index]));
+  } else if (nextLine_ == cpuLine()) {
+    formatCpuLine(out);
   } else if (nextLine_ < lineCount()) {
-    appLines_.format(out,
-                     static_cast<uint8_t>(nextLine_ - kFirstTaskLine - scheduler_.taskCount()));
+    appLines_.format(out, static_cast<uint8_t>(nextLine_ - cpuLine() - 1U));
   } else {
     return;
   }

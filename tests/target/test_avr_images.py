@@ -42,7 +42,7 @@ def test_robot_boots_with_banner_and_reports_kernel_status(run_simavr, robot_elf
 def test_robot_without_devices_reports_them_and_keeps_running(run_simavr, robot_elf):
     """Nothing is wired to the simulated MCU: every device must be found missing in bounded
     time, reported, and the scheduler must go on at full rate with the motors disarmed."""
-    run = run_simavr(robot_elf, 2.2, reads=(TICKS,))
+    run = run_simavr(robot_elf, 2.4, reads=(TICKS,))
     devices = [line for line in run.lines() if line.startswith("devices ")]
     assert len(devices) == 2, run.uart
     assert re.search(r" radio=absent\(\d+\) imu=absent\(\d+\) ", devices[-1]), devices[-1]

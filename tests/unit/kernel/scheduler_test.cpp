@@ -226,6 +226,36 @@ TEST_F(SchedulerTest, RunReturnsAtTheVirtualStopTimeWithExactTickCount) {
   EXPECT_EQ(scheduler.taskStats(0).runs, 100U);
 }
 
+TEST_F(SchedulerTest, TotalCyclesSumEveryRun) {
+  const kernel::TaskSpec tasks[] = {{"a", &taskA, 2, 0, 1000}, {"b", &taskB, 1, 0, 1000}};
+  kernel::Scheduler<2> scheduler(tasks);
+  scheduler.start();
+  trace.cyclesPerRunA = 1000;
+  trace.cyclesPerRunB = 300;
+  tickAndDispatch(scheduler, 10);
+  EXPECT_EQ(scheduler.taskStats(0).totalCycles, 5U * 1000U);
+  EXPECT_EQ(scheduler.taskStats(1).totalCycles, 10U * 300U);
+}
+
+// The run loop counts its sleeps: with a task that takes a quarter of each tick and a
+// dispatcher whose own time the host port does not advance, the rest of the time is idle.
+TEST_F(SchedulerTest, RunLoopCountsIdleCyclesAsTheRestOfEachTick) {
+  const kernel::TaskSpec tasks[] = {{"a", &taskA, 1, 0, 1000}};
+  kernel::Scheduler<1> scheduler(tasks);
+  trace.cyclesPerRunA = kCyclesPerTick / 4;
+  host::setStopAtCycles(1000ULL * kCyclesPerTick);
+  scheduler.start();
+  scheduler.run();
+  const kernel::KernelStats k = scheduler.kernelStats();
+  const kernel::TaskStats a = scheduler.taskStats(0);
+  EXPECT_EQ(k.nowCycles, 1000U * kCyclesPerTick);
+  EXPECT_EQ(a.totalCycles, a.runs * (kCyclesPerTick / 4));
+  // The first tick is slept through entirely; then each tick is a quarter busy.
+  EXPECT_EQ(k.idleTotalCycles + a.totalCycles + k.dispatchTotalCycles, k.nowCycles);
+  EXPECT_EQ(a.runs, 999U);
+  EXPECT_EQ(k.idleTotalCycles, kCyclesPerTick + a.runs * (kCyclesPerTick * 3 / 4));
+}
+
 TEST_F(SchedulerTest, FindsTasksByName) {
   const kernel::TaskSpec tasks[] = {{"heartbeat", &taskA, 1, 0, 1}, {"console", &taskB, 1, 0, 1}};
   kernel::Scheduler<2> scheduler(tasks);

@@ -54,15 +54,20 @@ TEST(StatusReportTest, ReportHasKernelDispatchAndOneLinePerTask) {
   common::StatusReport report(scheduler);
   EXPECT_FALSE(report.hasMore());
   const std::vector<std::string> lines = reportLines(report);
-  ASSERT_EQ(lines.size(), 4U);
+  ASSERT_EQ(lines.size(), 5U);
   EXPECT_EQ(lines[0], "kernel ticks=100 tick_overruns=0 wdt_withheld=0 stack=unmeasured");
   EXPECT_EQ(lines[1].rfind("dispatch passes=100 last_cyc=", 0), 0U) << lines[1];
+  // 30 us every 2 ms of the 100 ms since reset: 1.5 %.
   EXPECT_EQ(lines[2],
             "task quick runs=50 last_us=30 max_us=30 budget_us=20 budget_overruns=50 "
-            "deadline_misses=0");
+            "deadline_misses=0 cpu_pct=1.5");
   EXPECT_EQ(lines[3],
             "task idle runs=20 last_us=0 max_us=0 budget_us=100 budget_overruns=0 "
-            "deadline_misses=0");
+            "deadline_misses=0 cpu_pct=0.0");
+  // dispatch() was called directly, not run(): no sleep was counted, so nothing is idle.
+  EXPECT_EQ(lines[4],
+            "cpu period_ms=100 busy_pct=100.0 idle_pct=0.0 tasks_pct=1.5 dispatch_pct=0.0 "
+            "other_pct=98.5");
   report.begin();
   report.begin();
   EXPECT_EQ(report.restarted(), 1U) << "a report cut short by the next one is counted";
@@ -79,10 +84,45 @@ TEST(StatusReportTest, AppLinesFollowTheTaskLines) {
   scheduler.start();
   common::StatusReport report(scheduler, {2, &formatAppLine});
   const std::vector<std::string> lines = reportLines(report);
-  ASSERT_EQ(lines.size(), 5U);
+  ASSERT_EQ(lines.size(), 6U);
   EXPECT_EQ(lines[2].rfind("task idle ", 0), 0U);
-  EXPECT_EQ(lines[3], "app line=0");
-  EXPECT_EQ(lines[4], "app line=1");
+  EXPECT_EQ(lines[3].rfind("cpu ", 0), 0U);
+  EXPECT_EQ(lines[4], "app line=0");
+  EXPECT_EQ(lines[5], "app line=1");
+}
+
+// 2.25 ms of work every 10 ms in one task, 0.3 ms every 5 ms in another, and the run loop asleep
+// for the rest: each report gives the shares of the second before it, consistently rounded.
+void heavyTask() { host::advanceCycles(16 * 2250); }
+void lightTask() { host::advanceCycles(16 * 300); }
+common::StatusReport* reportUnderTest = nullptr;
+std::vector<std::string> reportsSeen;
+void reporterTask() {
+  const std::vector<std::string> lines = reportLines(*reportUnderTest);
+  reportsSeen.insert(reportsSeen.end(), lines.begin(), lines.end());
+}
+
+TEST(StatusReportTest, CpuSharesArePerReportPeriodAndConsistent) {
+  host::reset();
+  reportsSeen.clear();
+  const kernel::TaskSpec tasks[] = {{"heavy", &heavyTask, 10, 0, 5000},
+                                    {"light", &lightTask, 5, 1, 5000},
+                                    {"report", &reporterTask, 1000, 999, 100}};
+  kernel::Scheduler<3> scheduler(tasks);
+  common::StatusReport report(scheduler);
+  reportUnderTest = &report;
+  host::setStopAtCycles(2001ULL * kernel::port::kCyclesPerTick);
+  scheduler.start();
+  scheduler.run();
+  ASSERT_EQ(reportsSeen.size(), 12U);
+  // The second report covers exactly ticks 1000..1999: 22.5 % + 6 %, the rest asleep.
+  EXPECT_EQ(reportsSeen[8].substr(reportsSeen[8].find(" cpu_pct=")), " cpu_pct=22.5");
+  EXPECT_EQ(reportsSeen[9].substr(reportsSeen[9].find(" cpu_pct=")), " cpu_pct=6.0");
+  EXPECT_EQ(reportsSeen[11],
+            "cpu period_ms=1000 busy_pct=28.5 idle_pct=71.5 tasks_pct=28.5 dispatch_pct=0.0 "
+            "other_pct=0.0");
+  // The first covers the 1001 ms since reset, the first of them asleep before the first tick.
+  EXPECT_EQ(reportsSeen[5].rfind("cpu period_ms=1000 busy_pct=28.", 0), 0U) << reportsSeen[5];
 }
 
 }  // namespace
