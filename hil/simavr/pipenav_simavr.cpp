@@ -5,11 +5,15 @@
 // Its own program because libsimavr is GPLv3; nothing else in pipenav links it.
 // Usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps] [--pty]
 //                       [--uart-in TEXT] [--uart-in-file FILE] [--adc CHANNEL=MILLIVOLTS]...
-//                       [--read SYMBOL]...
+//                       [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S]
+//                       [--profile-from S]
 //   --timestamps    prefix each UART0 line with the simulated time in seconds
 //   --uart-in       bytes for UART0's receiver, sent 10 ms after reset (simavr paces them)
 //   --uart-in-file  the bytes of FILE for UART0's receiver, after --uart-in's, the same way
 //   --adc         a constant voltage on an ADC input (0..15), in mV
+//   --mpu6050     an MPU-6050 at rest at TWI address 0x68, data-ready INT on PB4 (robot board)
+//   --encoders    quadrature edges on the robot board's three encoders, per wheel per second
+//   --profile-from  from S seconds on, count the cycles asleep, in each ISR and in the rest
 // Exit status: 0 the time limit was reached; 1 the firmware stopped (sleep with interrupts off)
 // or crashed; 2 bad arguments or an unreadable image.
 #include <cxxabi.h>
@@ -18,6 +22,7 @@
 #include <libelf.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdarg>
 #include <cstdio>
@@ -36,6 +41,8 @@ extern "C" {
 #include <simavr/sim_io.h>
 }
 
+#include "hil/simavr/mpu6050_model.hpp"
+
 namespace {
 
 struct Symbol {
@@ -52,7 +59,7 @@ constexpr uint32_t kDataSpaceOffset = 0x800000;  // avr-gcc places SRAM at 0x800
                "pipenav-simavr: %s\n"
                "usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps]"
                " [--pty] [--uart-in TEXT] [--uart-in-file FILE] [--adc CHANNEL=MILLIVOLTS]..."
-               " [--read SYMBOL]...\n",
+               " [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S] [--profile-from S]\n",
                problem);
   std::exit(2);
 }
@@ -178,7 +185,79 @@ void printLogRepeats() {
 
 // simavr's default sleep handler waits on the wall clock to pace the simulation to real time;
 // the runner wants simulated time only, as fast as the host goes.
-void skipSleep(avr_t*, avr_cycle_count_t) {}
+// It also counts the cycles the core spends asleep (howLong, plus the one simavr adds).
+uint64_t sleptCycles = 0;
+void skipSleep(avr_t*, avr_cycle_count_t howLong) { sleptCycles += howLong + 1; }
+
+// Where the simulated CPU's cycles went, from the model's own state: asleep, inside an interrupt
+// handler (by vector, from simavr's stack of running vectors), or neither (main and tasks). Each
+// avr_run() call is one instruction, possibly followed by a sleep (counted by skipSleep) and the
+// entry into an interrupt; its cycles other than sleep go to the context it started in, so an
+// interrupt's entry counts where it interrupted.
+struct CycleProfile {
+  uint64_t startCycle = 0;
+  uint64_t sleeping = 0;
+  uint64_t main = 0;
+  std::map<int, uint64_t> isrByVector;
+  std::map<int, uint64_t> entriesByVector;
+};
+
+// ATmega2560 vector numbers (datasheet table 14-1) of the vectors the images use.
+const char* vectorName(int vector) {
+  switch (vector) {
+    case 3:
+      return "INT2";
+    case 4:
+      return "INT3";
+    case 5:
+      return "INT4";
+    case 6:
+      return "INT5";
+    case 9:
+      return "PCINT0";
+    case 11:
+      return "PCINT2";
+    case 20:
+      return "TIMER1_OVF";
+    case 21:
+      return "TIMER0_COMPA";
+    case 25:
+      return "USART0_RX";
+    case 26:
+      return "USART0_UDRE";
+    case 29:
+      return "ADC";
+    case 39:
+      return "TWI";
+    default:
+      return nullptr;
+  }
+}
+
+void printProfile(const CycleProfile& profile, uint64_t endCycle) {
+  const double total = static_cast<double>(endCycle - profile.startCycle);
+  if (total <= 0.0) {
+    return;
+  }
+  uint64_t isr = 0;
+  for (const auto& entry : profile.isrByVector) {
+    isr += entry.second;
+  }
+  std::fprintf(stderr,
+               "profile from_s=%.3f to_s=%.3f sleep_pct=%.2f busy_pct=%.2f isr_pct=%.2f "
+               "main_pct=%.2f\n",
+               static_cast<double>(profile.startCycle) / 16e6, static_cast<double>(endCycle) / 16e6,
+               100.0 * profile.sleeping / total, 100.0 - 100.0 * profile.sleeping / total,
+               100.0 * isr / total, 100.0 * profile.main / total);
+  for (const auto& [vector, cycles] : profile.isrByVector) {
+    const char* name = vectorName(vector);
+    const auto entries = profile.entriesByVector.find(vector);
+    const uint64_t count = entries == profile.entriesByVector.end() ? 0 : entries->second;
+    std::fprintf(stderr, "profile_isr vector=%d name=%s pct=%.2f per_s=%.0f mean_cyc=%.0f\n",
+                 vector, name != nullptr ? name : "?", 100.0 * cycles / total, count * 16e6 / total,
+                 count == 0 ? 0.0 : static_cast<double>(cycles) / count);
+  }
+}
 
 }  // namespace
 
@@ -194,6 +273,9 @@ int main(int argc, char** argv) {
   std::string uartInput;
   const char* uartInputPath = nullptr;
   std::vector<std::pair<int, uint32_t>> adcInputs;  // (channel, millivolts)
+  bool withMpu6050 = false;
+  double encoderEdgesPerSecond = 0.0;
+  double profileFromS = -1.0;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--seconds" && i + 1 < argc) {
@@ -225,6 +307,20 @@ int main(int argc, char** argv) {
         usage("--adc needs CHANNEL=MILLIVOLTS with CHANNEL 0..15 and 0..5000 mV");
       }
       adcInputs.emplace_back(static_cast<int>(channel), static_cast<uint32_t>(millivolts));
+    } else if (arg == "--mpu6050") {
+      withMpu6050 = true;
+    } else if (arg == "--encoders" && i + 1 < argc) {
+      char* end = nullptr;
+      encoderEdgesPerSecond = std::strtod(argv[++i], &end);
+      if (*end != '\0' || std::fabs(encoderEdgesPerSecond) > 100000.0) {
+        usage("--encoders needs edges per second per wheel, -100000..100000 (0 = none)");
+      }
+    } else if (arg == "--profile-from" && i + 1 < argc) {
+      char* end = nullptr;
+      profileFromS = std::strtod(argv[++i], &end);
+      if (*end != '\0' || profileFromS < 0.0) {
+        usage("--profile-from needs a time in seconds >= 0");
+      }
     } else if (arg == "--read" && i + 1 < argc) {
       reads.emplace_back(argv[++i]);
     } else {
@@ -293,6 +389,19 @@ int main(int argc, char** argv) {
     avr_raise_irq(avr_io_getirq(avr, AVR_IOCTL_ADC_GETIRQ, ADC_IRQ_ADC0 + channel), millivolts);
   }
 
+  // Devices of the robot board (boards/robot_mega2560/board.hpp): the IMU's INT on PB4 (D10), the
+  // encoders' A channels on PE4, PE5, PD3 and B channels on PK0..PK2.
+  static pnsim::SimavrMpu6050 imu;
+  if (withMpu6050) {
+    imu.attach(avr, 0x68, 'B', 4);
+  }
+  static pnsim::SimavrEncoders encoders;
+  if (encoderEdgesPerSecond != 0.0) {
+    const pnsim::SimavrEncoders::Channel pins[3][2] = {
+        {{'E', 4}, {'K', 0}}, {{'E', 5}, {'K', 1}}, {{'D', 3}, {'K', 2}}};
+    encoders.attach(avr, pins, encoderEdgesPerSecond);
+  }
+
   static uart_pty_t pty;
   if (usePty) {
     // uart_pty_stop ends its thread with SIGINT, which would otherwise end this process.
@@ -316,12 +425,36 @@ int main(int argc, char** argv) {
   }
   avr_irq_t* uartInputIrq = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
   std::size_t uartInputSent = 0;
+  const bool isProfiling = profileFromS >= 0.0;
+  CycleProfile profile;
+  profile.startCycle = static_cast<uint64_t>(profileFromS * 16e6);
   while (avr->cycle < limit) {
     while (uartInputSent < uartInput.size() && avr->cycle >= uartInputCycle &&
            !isInputFifoFull(*uart0)) {
       avr_raise_irq(uartInputIrq, static_cast<uint8_t>(uartInput[uartInputSent++]));
     }
+    const uint64_t before = avr->cycle;
+    const uint64_t sleptBefore = sleptCycles;
+    const bool wasSleeping = avr->state == cpu_Sleeping;
+    const uint8_t depth = avr->interrupts.running_ptr;
+    const int vector = depth == 0 ? -1 : avr->interrupts.running[depth - 1]->vector;
     state = avr_run(avr);
+    if (isProfiling && before >= profile.startCycle) {
+      const uint64_t slept = sleptCycles - sleptBefore;
+      const uint64_t spent = avr->cycle - before - slept;
+      profile.sleeping += slept;
+      if (wasSleeping) {
+        profile.sleeping += spent;
+      } else if (vector >= 0) {
+        profile.isrByVector[vector] += spent;
+      } else {
+        profile.main += spent;
+      }
+      const uint8_t depthAfter = avr->interrupts.running_ptr;
+      if (depthAfter > depth) {
+        ++profile.entriesByVector[avr->interrupts.running[depthAfter - 1]->vector];
+      }
+    }
     if (state == cpu_Done || state == cpu_Crashed) {
       break;
     }
@@ -338,6 +471,16 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "read %s=%llu\n", s->demangled.c_str(),
                  static_cast<unsigned long long>(value));
+  }
+  if (withMpu6050) {
+    std::fprintf(stderr, "mpu6050 samples=%u transactions=%u\n", imu.samples(), imu.transactions());
+  }
+  if (encoderEdgesPerSecond != 0.0) {
+    std::fprintf(stderr, "encoders edges=%llu\n",
+                 static_cast<unsigned long long>(encoders.edges()));
+  }
+  if (isProfiling) {
+    printProfile(profile, avr->cycle);
   }
   printLogRepeats();
   const char* stateName = state == cpu_Crashed ? "crashed"
