@@ -2,13 +2,14 @@
 # SPDX-License-Identifier: Apache-2.0
 pipenav_firmware_library(pipenav_apps_common
   SOURCES common/text_buffer.cpp common/console.cpp common/status_report.cpp
-          common/console_service.cpp
+          common/console_service.cpp common/line_reader.cpp
   LIBRARIES pipenav_kernel)
 
 pipenav_firmware_library(pipenav_apps_robot SOURCES robot/sensor_fit.cpp
                          robot/control/attitude_observer.cpp robot/control/wheel_pid.cpp
                          robot/control/stabiliser.cpp robot/control/motion_controller.cpp
-                         LIBRARIES pipenav_drivers)
+                         robot/motion_console.cpp
+                         LIBRARIES pipenav_drivers pipenav_apps_common)
 
 if(PIPENAV_TARGET STREQUAL "robot")
   pipenav_avr_image(pipenav-robot SOURCES robot/main.cpp

@@ -1,11 +1,13 @@
 // apps/common/console_service.hpp — the console task every image runs: queues the boot banner,
-// pushes console output and emits the kernel status report once a second.
+// pushes console output, emits the kernel status report once a second and, where the board has
+// console input, reads command lines and sends the app's one-line reply to each.
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <stdint.h>
 
 #include "apps/common/console.hpp"
+#include "apps/common/line_reader.hpp"
 #include "apps/common/status_report.hpp"
 #include "kernel/scheduler.hpp"
 
@@ -18,22 +20,39 @@ class ConsoleService {
   static constexpr uint16_t kPeriodTicks = 5;
   static constexpr uint16_t kReportPeriodTicks = 1000;
 
+  /// Takes one received byte if there is one; must not block.
+  using Source = bool (*)(uint8_t& byte);
+  /// Runs a command line (printable ASCII, not empty, at most LineReader::kCapacity characters;
+  /// it may be modified) and writes the reply into `reply`: one line, "error: ..." if the
+  /// command is not accepted. Task context; must not block.
+  using CommandHandler = void (*)(char* line, TextBuffer& reply);
+  /// Received bytes taken per run at most: 115200 baud bring 58 bytes in 5 ms.
+  static constexpr uint8_t kMaxBytesPerRun = 64;
+
   ConsoleService(Console::Sink sink, const kernel::SchedulerCore& scheduler,
-                 StatusReport::AppLines appLines = {0, nullptr})
-      : console_(sink), report_(scheduler, appLines) {}
+                 StatusReport::AppLines appLines = {0, nullptr}, Source source = nullptr,
+                 CommandHandler handler = nullptr)
+      : console_(sink), report_(scheduler, appLines), source_(source), handler_(handler) {}
 
   /// Queues the boot banner; call once before the scheduler starts. `appendDevices`, if given,
   /// adds the app's device health to the line (" radio=ok imu=absent").
   void sendBanner(const char* app, const char* board, uint8_t resetFlags, uint16_t lastAssertId,
                   void (*appendDevices)(TextBuffer&) = nullptr);
-  /// The task body: run every kPeriodTicks.
+  /// The task body: run every kPeriodTicks. Input is read only while no line is being sent, so
+  /// a reply goes out next (before the rest of a status report) and input waits in the board's
+  /// receive ring meanwhile.
   void run();
 
   Console& console() { return console_; }
 
  private:
   Console console_;
+  bool serviceInput();
+
   StatusReport report_;
+  Source source_;
+  CommandHandler handler_;
+  LineReader reader_;
   uint16_t runsSinceReport_ = 0;
 };
 

@@ -3,6 +3,7 @@
 #include "apps/common/console_service.hpp"
 #include "apps/common/device_health.hpp"
 #include "apps/robot/control/motion_controller.hpp"
+#include "apps/robot/motion_console.hpp"
 #include "apps/robot/sensor_fit.hpp"
 #include "board.hpp"
 #include "drivers/analog/sensor_channel.hpp"
@@ -247,7 +248,15 @@ void formatDeviceLines(common::TextBuffer& out, uint8_t index) {
   }
 }
 
-common::ConsoleService consoleService(&board::consoleWrite, scheduler, {2, &formatDeviceLines});
+// ---- Console commands ------------------------------------------------------------------------
+// A command line from the console (the bench's command source on the Mega board): a motion
+// command replaces the one in force, as a rig frame does; the last one from either stays.
+void onConsoleLine(char* line, common::TextBuffer& reply) {
+  robot::runConsoleCommand(line, motionCommand, reply);
+}
+
+common::ConsoleService consoleService(&board::consoleWrite, scheduler, {2, &formatDeviceLines},
+                                      &board::consoleRead, &onConsoleLine);
 
 void consoleTask() { consoleService.run(); }
 

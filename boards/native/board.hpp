@@ -94,5 +94,8 @@ void initialize(int argc, char** argv);
 
 /// Console byte sink: writes to stdout (always takes everything).
 uint8_t consoleWrite(const char* data, uint8_t length);
+/// Console byte source: none on the native board (its commands come over the rig link), so
+/// always false.
+inline bool consoleRead(uint8_t&) { return false; }
 
 }  // namespace board

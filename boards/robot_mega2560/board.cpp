@@ -76,4 +76,6 @@ uint8_t consoleWrite(const char* data, uint8_t length) {
   return ConsoleUart::write(reinterpret_cast<const uint8_t*>(data), length);
 }
 
+bool consoleRead(uint8_t& byte) { return ConsoleUart::read(byte); }
+
 }  // namespace board

@@ -115,9 +115,10 @@ using PumpAmplitudeTimer = avr::FastPwm<3, 1023>;  // 15.6 kHz, 10 bits
 using PumpDac = drivers::PwmDac<avr::TimerPwmChannel<PumpAmplitudeTimer, avr::PwmChannel::A>>;
 using Pump = drivers::MicroPump<avr::FastPwmClock<5>, PumpEnable, PumpDac>;
 
-/// Motion commands in the rig's frame format. The Mega board has no command source yet: its rig
-/// link (SLCAN on UART0) and the navigator's mission map come with later issues, so the robot
-/// image stays Idle, bridges disarmed, on hardware.
+/// Motion commands in the rig's frame format. The Mega board has no rig link yet: its SLCAN link
+/// on UART0 and the navigator's mission map come with later issues. On the bench, motion
+/// commands come as console lines ("motion track 0.2", apps/robot/motion_console.hpp); without
+/// one the robot image stays Idle, bridges disarmed.
 using ControlCommandFrame = hil::protocol::ControlCommand;
 inline bool takeControlCommand(ControlCommandFrame&) { return false; }
 
@@ -129,5 +130,7 @@ void enableRadioInterrupt();
 
 /// Console byte sink: queues up to `length` bytes on UART0 and returns how many fit.
 uint8_t consoleWrite(const char* data, uint8_t length);
+/// Console byte source: takes one byte received on UART0 (32-byte ring), false if none waits.
+bool consoleRead(uint8_t& byte);
 
 }  // namespace board

@@ -8,3 +8,6 @@ pipenav_add_gtest(apps_robot_control_test
   LIBRARIES pipenav_apps_robot pipenav_drivers pipenav_world)
 target_compile_definitions(apps_robot_control_test PRIVATE
   PIPENAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+pipenav_add_gtest(apps_robot_console_test SOURCES motion_console_test.cpp
+  LIBRARIES pipenav_apps_robot pipenav_apps_common)

@@ -1,0 +1,100 @@
+// apps/robot/motion_console.cpp — the robot's console commands (see motion_console.hpp).
+// SPDX-License-Identifier: Apache-2.0
+#include "apps/robot/motion_console.hpp"
+
+#include "apps/common/line_reader.hpp"
+
+namespace robot {
+namespace {
+
+constexpr float kRadPerDeg = 3.14159265f / 180.0f;
+constexpr float kDegPerRad = 180.0f / 3.14159265f;
+constexpr uint8_t kMaxWords = 4;
+
+void appendCommand(common::TextBuffer& reply, const MotionCommand& command) {
+  reply.append("ok motion phase=").appendUnsigned(static_cast<uint8_t>(command.phase));
+  if (command.phase == MotionPhase::TrackSpeed) {
+    reply.append(" speed_mps=").appendDecimal(command.speedMps, 3);
+  } else if (command.phase == MotionPhase::Turn) {
+    reply.append(" angle_deg=").appendDecimal(command.turnAngleRad * kDegPerRad, 1);
+    reply.append(" azimuth_deg=").appendDecimal(command.turnAzimuthRad * kDegPerRad, 1);
+  }
+}
+
+// `word` as a number in min..max; otherwise an error naming `what`.
+bool parseInRange(const char* word, float min, float max, const char* what,
+                  common::TextBuffer& reply, float& value) {
+  float parsed = 0.0f;
+  if (!common::parseDecimal(word, parsed)) {
+    reply.append("error: ").append(what).append(" '").append(word).append("' is not a number");
+    return false;
+  }
+  if (parsed < min || parsed > max) {
+    reply.append("error: ").append(what).append(' ').append(word).append(" is outside ");
+    reply.appendDecimal(min, 1).append("..").appendDecimal(max, 1);
+    return false;
+  }
+  value = parsed;
+  return true;
+}
+
+bool expectWords(uint8_t count, uint8_t wanted, const char* usage, common::TextBuffer& reply) {
+  if (count == wanted) {
+    return true;
+  }
+  reply.append("error: usage: ").append(usage);
+  return false;
+}
+
+}  // namespace
+
+void runConsoleCommand(char* line, MotionCommand& command, common::TextBuffer& reply) {
+  const char* words[kMaxWords] = {};
+  const uint8_t count = common::splitWords(line, words, kMaxWords);
+  if (count == 0 || !common::isSameText(words[0], "motion")) {
+    reply.append("error: unknown command '").append(count == 0 ? "" : words[0]);
+    reply.append("' (commands: motion track|hold|idle|turn)");
+    return;
+  }
+  if (count == 1) {
+    appendCommand(reply, command);
+    return;
+  }
+  const char* verb = words[1];
+  MotionCommand next = {MotionPhase::Idle, 0.0f, 0.0f, 0.0f};
+  if (common::isSameText(verb, "track")) {
+    if (!expectWords(count, 3, "motion track <m/s>", reply) ||
+        !parseInRange(words[2], -1.5f, 1.5f, "speed", reply, next.speedMps)) {
+      return;
+    }
+    next.phase = MotionPhase::TrackSpeed;
+  } else if (common::isSameText(verb, "hold")) {
+    if (!expectWords(count, 2, "motion hold", reply)) {
+      return;
+    }
+    next.phase = MotionPhase::HoldStill;
+  } else if (common::isSameText(verb, "idle")) {
+    if (!expectWords(count, 2, "motion idle", reply)) {
+      return;
+    }
+  } else if (common::isSameText(verb, "turn")) {
+    float angleDeg = 0.0f;
+    float azimuthDeg = 0.0f;
+    if (!expectWords(count, 4, "motion turn <angleDeg> <azimuthDeg>", reply) ||
+        !parseInRange(words[2], 0.0f, 180.0f, "angle", reply, angleDeg) ||
+        !parseInRange(words[3], -180.0f, 180.0f, "azimuth", reply, azimuthDeg)) {
+      return;
+    }
+    next.phase = MotionPhase::Turn;
+    next.turnAngleRad = angleDeg * kRadPerDeg;
+    next.turnAzimuthRad = azimuthDeg * kRadPerDeg;
+  } else {
+    reply.append("error: unknown motion command '").append(verb);
+    reply.append("' (track|hold|idle|turn)");
+    return;
+  }
+  command = next;
+  appendCommand(reply, command);
+}
+
+}  // namespace robot

@@ -1,0 +1,22 @@
+// apps/robot/motion_console.hpp — the robot's console commands: motion commands typed or fed on
+// the bench (the same robot::MotionCommand the rig's ControlCommand frames set), with a one-line
+// reply to each.
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include "apps/common/text_buffer.hpp"
+#include "apps/robot/control/motion_command.hpp"
+
+namespace robot {
+
+/// Runs one console line (split in place):
+///   motion track <m/s>                 phase 1 at the speed, -1.5..1.5 m/s
+///   motion hold                        phase 2
+///   motion idle                        motors off
+///   motion turn <angleDeg> <azimuthDeg>  angle 0..180, azimuth -180..180
+///   motion                             the command in force
+/// On success `command` is replaced and the reply is "ok motion phase=N ..."; otherwise
+/// `command` is unchanged and the reply is "error: ..." naming what was wrong.
+void runConsoleCommand(char* line, MotionCommand& command, common::TextBuffer& reply);
+
+}  // namespace robot

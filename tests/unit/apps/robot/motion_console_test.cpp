@@ -1,0 +1,84 @@
+// tests/unit/apps/robot/motion_console_test.cpp — the robot's console motion commands: each
+// command and its reply, and every malformed line rejected with the command left in force.
+// SPDX-License-Identifier: Apache-2.0
+#include "apps/robot/motion_console.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace {
+
+struct Outcome {
+  std::string reply;
+  robot::MotionCommand command;
+};
+
+// The line as the console service hands it over: a writable copy.
+Outcome runLine(const std::string& text,
+                robot::MotionCommand start = {robot::MotionPhase::Idle, 0.0f, 0.0f, 0.0f}) {
+  std::string line = text;
+  char storage[161];
+  common::TextBuffer reply(storage, sizeof storage);
+  robot::runConsoleCommand(&line[0], start, reply);
+  EXPECT_FALSE(reply.hasOverflowed()) << text;
+  return {reply.text(), start};
+}
+
+TEST(MotionConsoleTest, TrackSetsPhaseOneAndTheSpeed) {
+  const Outcome o = runLine("motion track 0.2");
+  EXPECT_EQ(o.reply, "ok motion phase=1 speed_mps=0.200");
+  EXPECT_EQ(o.command.phase, robot::MotionPhase::TrackSpeed);
+  EXPECT_FLOAT_EQ(o.command.speedMps, 0.2f);
+  EXPECT_EQ(runLine("motion track -1.5").reply, "ok motion phase=1 speed_mps=-1.500");
+}
+
+TEST(MotionConsoleTest, HoldIdleAndTurn) {
+  const robot::MotionCommand tracking = {robot::MotionPhase::TrackSpeed, 0.3f, 0.0f, 0.0f};
+  const Outcome hold = runLine("motion hold", tracking);
+  EXPECT_EQ(hold.reply, "ok motion phase=2");
+  EXPECT_EQ(hold.command.phase, robot::MotionPhase::HoldStill);
+  EXPECT_EQ(hold.command.speedMps, 0.0f);
+  const Outcome idle = runLine("motion idle", tracking);
+  EXPECT_EQ(idle.reply, "ok motion phase=0");
+  EXPECT_EQ(idle.command.phase, robot::MotionPhase::Idle);
+  const Outcome turn = runLine("motion turn 90 -45");
+  EXPECT_EQ(turn.reply, "ok motion phase=3 angle_deg=90.0 azimuth_deg=-45.0");
+  EXPECT_EQ(turn.command.phase, robot::MotionPhase::Turn);
+  EXPECT_NEAR(turn.command.turnAngleRad, 1.5707963f, 1e-6f);
+  EXPECT_NEAR(turn.command.turnAzimuthRad, -0.7853982f, 1e-6f);
+  EXPECT_EQ(runLine("motion", tracking).reply, "ok motion phase=1 speed_mps=0.300")
+      << "a bare 'motion' reports the command in force";
+}
+
+TEST(MotionConsoleTest, MalformedLinesAreRejectedAndLeaveTheCommandInForce) {
+  const robot::MotionCommand tracking = {robot::MotionPhase::TrackSpeed, 0.3f, 0.0f, 0.0f};
+  const struct {
+    const char* line;
+    const char* reply;
+  } cases[] = {
+      {"stop", "error: unknown command 'stop' (commands: motion track|hold|idle|turn)"},
+      {"motion fly", "error: unknown motion command 'fly' (track|hold|idle|turn)"},
+      {"motion track", "error: usage: motion track <m/s>"},
+      {"motion track 0.2 0.3", "error: usage: motion track <m/s>"},
+      {"motion track fast", "error: speed 'fast' is not a number"},
+      {"motion track 1.6", "error: speed 1.6 is outside -1.5..1.5"},
+      {"motion track -2", "error: speed -2 is outside -1.5..1.5"},
+      {"motion hold now", "error: usage: motion hold"},
+      {"motion idle 1", "error: usage: motion idle"},
+      {"motion turn 90", "error: usage: motion turn <angleDeg> <azimuthDeg>"},
+      {"motion turn 200 0", "error: angle 200 is outside 0.0..180.0"},
+      {"motion turn 90 181", "error: azimuth 181 is outside -180.0..180.0"},
+      {"motion turn 90 left", "error: azimuth 'left' is not a number"},
+      {"motion turn 1 2 3 4", "error: usage: motion turn <angleDeg> <azimuthDeg>"},
+      {"MOTION idle", "error: unknown command 'MOTION' (commands: motion track|hold|idle|turn)"},
+  };
+  for (const auto& c : cases) {
+    const Outcome o = runLine(c.line, tracking);
+    EXPECT_EQ(o.reply, c.reply) << c.line;
+    EXPECT_EQ(o.command.phase, robot::MotionPhase::TrackSpeed) << c.line;
+    EXPECT_EQ(o.command.speedMps, 0.3f) << c.line;
+  }
+}
+
+}  // namespace
