@@ -87,9 +87,11 @@ enum TaskIndex : uint8_t {
 };
 
 // name, function, period [ticks], offset [ticks], budget [us]
+// imu: a run that converts a sample measured up to 241 us in simavr with the IMU answering and
+// the encoders' and TWI's interrupts landing in it (docs/control.md, "CPU use at 200 Hz").
 const kernel::TaskSpec kTasks[] = {
     {"radio", &radioTask, 10, 2, 1000},
-    {"imu", &imuTask, 2, 0, 200},
+    {"imu", &imuTask, 2, 0, 300},
     {"control", &controlTask, kControlPeriodTicks, 0, 1500},
     {"sensors", &sensorsTask, kSensorPeriodTicks, 3, 1500},
     {"heartbeat", &heartbeatTask, 500, 0, 20},
