@@ -30,6 +30,7 @@ class SimavrRun:
     cycles: int
     state: str
     returncode: int
+    stderr: str = ""
 
     def lines(self) -> list[str]:
         return [line.rstrip("\r") for line in self.uart.split("\n") if line.strip()]
@@ -80,6 +81,7 @@ def run_simavr(simavr_runner: Path) -> Callable[..., SimavrRun]:
             cycles=int(end[1]),
             state=end[2],
             returncode=proc.returncode,
+            stderr=stderr,
         )
 
     return run

@@ -1,0 +1,108 @@
+"""The robot image in simavr with the 200 Hz motion controller running: the MPU-6050 model on
+TWI, encoder edges at 0.2 m/s and `motion track 0.2` on the console. Asserts what the bench
+relies on (IMU up, phase 1, bridges armed, no deadline misses or budget overruns in steady
+state) and that the CPU figures are present and consistent; the figures themselves are
+scripts/bench's `robot_cpu_200hz` line, not bounds here."""
+# SPDX-License-Identifier: Apache-2.0
+from __future__ import annotations
+
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from conftest import SimavrRun
+
+TASKS = ("radio", "imu", "control", "sensors", "heartbeat", "console")
+# 0.2 m/s on a 0.03 m wheel with 1216 counts per revolution: 0.2 / 0.03 / (2 pi) * 1216.
+EDGES_PER_S = 1290
+PCT = r"(\d+\.\d)"
+
+
+def _pct_fields(line: str) -> dict[str, float]:
+    return {k: float(v) for k, v in re.findall(rf"(\w+_pct)={PCT}", line)}
+
+
+@pytest.fixture(scope="module")
+def tracking_run(robot_elf: Path, simavr_runner: Path) -> SimavrRun:
+    """One 3.9-s run: reports at about 1, 2 and 3 s, the model's profile from 2.2 s."""
+    args = [
+        str(simavr_runner), str(robot_elf), "--seconds", "3.9", "--mpu6050",
+        "--encoders", str(EDGES_PER_S), "--uart-in", "motion track 0.2\r\n",
+        "--profile-from", "2.2",
+    ]
+    proc = subprocess.run(args, capture_output=True, timeout=120)
+    stderr = proc.stderr.decode(errors="replace")
+    end = re.search(r"simavr cycles=(\d+) state=(\w+)", stderr)
+    assert end, stderr
+    return SimavrRun(uart=proc.stdout.decode(errors="replace"), reads={}, cycles=int(end[1]),
+                     state=end[2], returncode=proc.returncode, stderr=stderr)
+
+
+def test_imu_answers_and_the_controller_tracks_with_bridges_armed(tracking_run):
+    run = tracking_run
+    assert run.returncode == 0 and run.state == "limit", run.stderr
+    lines = run.lines()
+    assert re.search(r" imu=ok$", lines[0]), lines[0]
+    assert "ok motion phase=1 speed_mps=0.200" in lines, run.uart
+    devices = [line for line in lines if line.startswith("devices ")]
+    assert len(devices) == 3, run.uart
+    for line in devices:
+        assert " imu=ok " in line, line
+        assert " motors=armed phase=1 fault=0 " in line, line
+        assert " encoder_invalid=0,0,0 " in line, line
+    samples = re.search(r"^mpu6050 samples=(\d+) transactions=(\d+)$", run.stderr, re.M)
+    assert samples and int(samples[1]) > 3 * 190, "the model sampled at 200 Hz"
+
+
+def test_no_deadline_misses_and_no_budget_overruns_in_steady_state(tracking_run):
+    run = tracking_run
+    assert run.last_fields("kernel ")["wdt_withheld"] == 0
+    for task in TASKS:
+        reports = [line for line in run.lines() if line.startswith(f"task {task} ")]
+        assert len(reports) == 3, task
+        first = {k: int(v) for k, v in re.findall(r"(\w+)=(\d+)(?!\.)", reports[0])}
+        last = run.last_fields(f"task {task} ")
+        assert last["deadline_misses"] == 0, reports[-1]
+        assert last["budget_overruns"] == first["budget_overruns"], (
+            f"{task} overran its budget after the first second: {reports}")
+        # The step that enters phase 1 is the one run allowed over budget (docs/control.md).
+        allowed = 1 if task == "control" else 0
+        assert last["budget_overruns"] <= allowed, reports[-1]
+
+
+def test_cpu_lines_are_present_and_consistent(tracking_run):
+    run = tracking_run
+    lines = run.lines()
+    cpu_lines = [line for line in lines if line.startswith("cpu ")]
+    assert len(cpu_lines) == 3, run.uart
+    for number, cpu_line in enumerate(cpu_lines):
+        cpu = _pct_fields(cpu_line)
+        assert set(cpu) == {"busy_pct", "idle_pct", "tasks_pct", "dispatch_pct", "other_pct"}
+        assert cpu["busy_pct"] + cpu["idle_pct"] == pytest.approx(100.0, abs=0.01)
+        assert cpu["tasks_pct"] + cpu["dispatch_pct"] <= cpu["busy_pct"] <= 100.0
+        # This report's task lines are the ones just before its cpu line.
+        end = lines.index(cpu_line)
+        task_lines = lines[end - len(TASKS):end]
+        assert [line.split()[1] for line in task_lines] == list(TASKS)
+        shares = {line.split()[1]: _pct_fields(line)["cpu_pct"] for line in task_lines}
+        assert sum(shares.values()) <= cpu["tasks_pct"] + 0.001, (shares, cpu_line)
+        dispatch = [line for line in lines[:end] if line.startswith("dispatch ")][-1]
+        assert _pct_fields(dispatch)["cpu_pct"] == cpu["dispatch_pct"]
+        if number > 0:  # whole 1-s periods after the first report
+            assert re.search(r" period_ms=(999|1000|1001) ", cpu_line), cpu_line
+            assert shares["control"] > shares["imu"] > 0.0, shares
+
+    # The model's own count: the firmware's busy share leaves out the ISRs that wake it from
+    # sleep (counted as idle), so it is at most the model's, and the model's is below 100 %.
+    profile = re.search(rf"^profile .* busy_pct=(\d+\.\d+) isr_pct=(\d+\.\d+) ", run.stderr,
+                        re.M)
+    assert profile, run.stderr
+    model_busy, model_isr = float(profile[1]), float(profile[2])
+    firmware_busy = _pct_fields(cpu_lines[-1])["busy_pct"]
+    assert firmware_busy <= model_busy + 1.0, (firmware_busy, model_busy)
+    assert model_isr > 0.0 and model_busy < 95.0, profile[0]
+    encoder_isrs = re.findall(r"^profile_isr vector=\d+ name=(INT[345]|PCINT2) ", run.stderr,
+                              re.M)
+    assert sorted(encoder_isrs) == ["INT3", "INT4", "INT5", "PCINT2"], run.stderr
