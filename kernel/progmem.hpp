@@ -14,6 +14,32 @@
 
 namespace kernel {
 
+/// A string literal kept in flash on the AVR (text in SRAM costs SRAM for the image's life).
+/// Make one with PN_FLASH_STRING("..."), inside a function; read it with progmemRead(const char*).
+struct FlashString {
+  const char* address;
+};
+
+#if defined(__AVR__)
+// Not PSTR(): avr-gcc 5.4 leaves the static of PSTR's statement expression undefined at link
+// time in some C++ functions; a lambda's static is emitted like any other.
+#define PN_FLASH_STRING(text)                      \
+  (::kernel::FlashString{[]() -> const char* {     \
+    static const char kFlashText[] PROGMEM = text; \
+    return kFlashText;                             \
+  }()})
+#else
+#define PN_FLASH_STRING(text) (::kernel::FlashString{text})
+#endif
+
+inline char progmemRead(const char* address) {
+#if defined(__AVR__)
+  return static_cast<char>(pgm_read_byte(address));
+#else
+  return *address;
+#endif
+}
+
 inline uint8_t progmemRead(const uint8_t* address) {
 #if defined(__AVR__)
   return pgm_read_byte(address);

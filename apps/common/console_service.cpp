@@ -20,7 +20,7 @@ void ConsoleService::run() {
     report_.begin();
     return;  // the snapshot's divisions and the kernel line's stack scan in separate runs
   }
-  if (console_.isIdle() && serviceInput()) {
+  if (serviceInput()) {
     return;
   }
   if (console_.isIdle() && report_.hasMore()) {
@@ -29,33 +29,51 @@ void ConsoleService::run() {
   }
 }
 
-// Reads until a line ends (then replies to it) or nothing is waiting. Returns true if it
-// queued a reply.
+// Reads received bytes into the line reader even while a line is being sent, up to the end of
+// one line, which is then held until the console is free for its reply (so input waits in the
+// receive ring only while a reply is pending). Returns true if it queued a reply.
 bool ConsoleService::serviceInput() {
   if (source_ == nullptr) {
     return false;
   }
   uint8_t byte;
-  for (uint8_t taken = 0; taken < kMaxBytesPerRun && source_(byte); ++taken) {
-    const LineReader::Result result = reader_.push(byte);
-    if (result == LineReader::Result::Pending) {
-      continue;
+  if (lossCounter_ != nullptr && lossCounter_() != lossesSeen_) {
+    // The gap is after some byte that is waiting now (or a held line), or after all of them:
+    // drop them all and the line that the bytes after the gap continue.
+    lossesSeen_ = lossCounter_();
+    for (uint8_t taken = 0; taken < kMaxBytesPerRun && source_(byte); ++taken) {
     }
-    TextBuffer& reply = console_.line();
-    if (result == LineReader::Result::Overlong) {
-      reply.append("error: line longer than ").appendUnsigned(LineReader::kCapacity);
-      reply.append(" characters, ignored");
-    } else if (result == LineReader::Result::BadCharacter) {
-      reply.append("error: line with a control or non-ASCII byte, ignored");
-    } else if (handler_ == nullptr) {
-      reply.append("error: this image takes no commands");
-    } else {
-      handler_(reader_.line(), reply);
-    }
-    console_.send();
-    return true;
+    reader_.discardUntilLineEnd();
+    held_ = LineReader::Result::Pending;
+    isInputLost_ = true;
   }
-  return false;
+  for (uint8_t taken = 0; !isInputLost_ && held_ == LineReader::Result::Pending &&
+                          taken < kMaxBytesPerRun && source_(byte);
+       ++taken) {
+    held_ = reader_.push(byte);
+  }
+  if ((!isInputLost_ && held_ == LineReader::Result::Pending) || !console_.isIdle()) {
+    return false;
+  }
+  TextBuffer& reply = console_.line();
+  if (isInputLost_) {
+    reply.append(
+        PN_FLASH_STRING("error: console input lost (receive overflow), "
+                        "dropped up to the next line end"));
+  } else if (held_ == LineReader::Result::Overlong) {
+    reply.append(PN_FLASH_STRING("error: line longer than ")).appendUnsigned(LineReader::kCapacity);
+    reply.append(PN_FLASH_STRING(" characters, ignored"));
+  } else if (held_ == LineReader::Result::BadCharacter) {
+    reply.append(PN_FLASH_STRING("error: line with a control or non-ASCII byte, ignored"));
+  } else if (handler_ == nullptr) {
+    reply.append(PN_FLASH_STRING("error: this image takes no commands"));
+  } else {
+    handler_(reader_.line(), reply);
+  }
+  isInputLost_ = false;
+  held_ = LineReader::Result::Pending;
+  console_.send();
+  return true;
 }
 
 }  // namespace common

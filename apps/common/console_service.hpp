@@ -26,21 +26,29 @@ class ConsoleService {
   /// it may be modified) and writes the reply into `reply`: one line, "error: ..." if the
   /// command is not accepted. Task context; must not block.
   using CommandHandler = void (*)(char* line, TextBuffer& reply);
+  /// Count of received bytes lost so far (receive ring full, hardware overrun); may wrap.
+  using LossCounter = uint16_t (*)();
   /// Received bytes taken per run at most: 115200 baud bring 58 bytes in 5 ms.
   static constexpr uint8_t kMaxBytesPerRun = 64;
 
   ConsoleService(Console::Sink sink, const kernel::SchedulerCore& scheduler,
                  StatusReport::AppLines appLines = {0, nullptr}, Source source = nullptr,
-                 CommandHandler handler = nullptr)
-      : console_(sink), report_(scheduler, appLines), source_(source), handler_(handler) {}
+                 CommandHandler handler = nullptr, LossCounter lossCounter = nullptr)
+      : console_(sink),
+        report_(scheduler, appLines),
+        source_(source),
+        handler_(handler),
+        lossCounter_(lossCounter) {}
 
   /// Queues the boot banner; call once before the scheduler starts. `appendDevices`, if given,
   /// adds the app's device health to the line (" radio=ok imu=absent").
   void sendBanner(const char* app, const char* board, uint8_t resetFlags, uint16_t lastAssertId,
                   void (*appendDevices)(TextBuffer&) = nullptr);
-  /// The task body: run every kPeriodTicks. Input is read only while no line is being sent, so
-  /// a reply goes out next (before the rest of a status report) and input waits in the board's
-  /// receive ring meanwhile.
+  /// The task body: run every kPeriodTicks. Input is read up to the end of one line, which is
+  /// held until no line is being sent; its reply goes out next (before the rest of a status
+  /// report) and further input waits in the board's receive ring meanwhile. When the loss
+  /// counter moves, no command near the gap is run: what is waiting and the rest of the line
+  /// after it are dropped, with one error reply.
   void run();
 
   Console& console() { return console_; }
@@ -52,7 +60,11 @@ class ConsoleService {
   StatusReport report_;
   Source source_;
   CommandHandler handler_;
+  LossCounter lossCounter_;
   LineReader reader_;
+  LineReader::Result held_ = LineReader::Result::Pending;  // a line ended, not yet replied to
+  bool isInputLost_ = false;
+  uint16_t lossesSeen_ = 0;
   uint16_t runsSinceReport_ = 0;
 };
 

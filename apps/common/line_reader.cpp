@@ -12,6 +12,13 @@ LineReader::Result LineReader::push(uint8_t byte) {
     hasBadCharacter_ = false;
     text_[0] = '\0';
   }
+  if (isDiscarding_) {
+    if (byte == '\r' || byte == '\n') {
+      isDiscarding_ = false;
+    }
+    hasEnded_ = true;
+    return Result::Pending;
+  }
   if (byte == '\r' || byte == '\n') {
     if (length_ == 0 && !isOverlong_ && !hasBadCharacter_) {
       return Result::Pending;  // an empty line, or the "\n" of "\r\n"

@@ -23,6 +23,13 @@ class LineReader {
   /// Line result the text stays valid until the next push().
   Result push(uint8_t byte);
 
+  /// Drops the line in progress and every byte up to the next line ending, silently: for input
+  /// known to have a gap (bytes lost), whose next line ending may close a spliced line.
+  void discardUntilLineEnd() {
+    hasEnded_ = true;
+    isDiscarding_ = true;
+  }
+
   /// The completed line; the command handler may split it in place.
   char* line() { return text_; }
 
@@ -32,6 +39,7 @@ class LineReader {
   bool isOverlong_ = false;
   bool hasBadCharacter_ = false;
   bool hasEnded_ = false;  // the previous byte completed a result: start afresh
+  bool isDiscarding_ = false;
 };
 
 /// Splits `line` in place at runs of spaces into at most `capacity` words. Returns the number of

@@ -47,6 +47,14 @@ TextBuffer& TextBuffer::append(const char* text) {
   return *this;
 }
 
+TextBuffer& TextBuffer::append(kernel::FlashString text) {
+  const char* cursor = text.address;
+  for (char c = kernel::progmemRead(cursor); c != '\0'; c = kernel::progmemRead(++cursor)) {
+    append(c);
+  }
+  return *this;
+}
+
 // Repeated subtraction of powers of ten: a 32-bit division costs ~600 cycles per digit on the
 // AVR, this at most ~90 short iterations for a whole number.
 TextBuffer& TextBuffer::appendUnsigned(uint32_t value) {

@@ -4,6 +4,8 @@
 
 #include <stdint.h>
 
+#include "kernel/progmem.hpp"
+
 namespace common {
 
 /// Appends text and numbers to a caller-owned char array, always NUL-terminated. Text that
@@ -14,6 +16,8 @@ class TextBuffer {
   TextBuffer(char* storage, uint8_t capacity);
 
   TextBuffer& append(const char* text);
+  /// Text kept in flash (PN_FLASH_STRING), for long constant messages.
+  TextBuffer& append(kernel::FlashString text);
   TextBuffer& append(char c);
   TextBuffer& appendUnsigned(uint32_t value);
   TextBuffer& appendSigned(int32_t value);

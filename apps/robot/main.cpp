@@ -258,7 +258,8 @@ void onConsoleLine(char* line, common::TextBuffer& reply) {
 }
 
 common::ConsoleService consoleService(&board::consoleWrite, scheduler, {2, &formatDeviceLines},
-                                      &board::consoleRead, &onConsoleLine);
+                                      &board::consoleRead, &onConsoleLine,
+                                      &board::consoleInputLost);
 
 void consoleTask() { consoleService.run(); }
 

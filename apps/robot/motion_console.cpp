@@ -12,25 +12,30 @@ constexpr float kDegPerRad = 180.0f / 3.14159265f;
 constexpr uint8_t kMaxWords = 4;
 
 void appendCommand(common::TextBuffer& reply, const MotionCommand& command) {
-  reply.append("ok motion phase=").appendUnsigned(static_cast<uint8_t>(command.phase));
+  reply.append(PN_FLASH_STRING("ok motion phase="))
+      .appendUnsigned(static_cast<uint8_t>(command.phase));
   if (command.phase == MotionPhase::TrackSpeed) {
-    reply.append(" speed_mps=").appendDecimal(command.speedMps, 3);
+    reply.append(PN_FLASH_STRING(" speed_mps=")).appendDecimal(command.speedMps, 3);
   } else if (command.phase == MotionPhase::Turn) {
-    reply.append(" angle_deg=").appendDecimal(command.turnAngleRad * kDegPerRad, 1);
-    reply.append(" azimuth_deg=").appendDecimal(command.turnAzimuthRad * kDegPerRad, 1);
+    reply.append(PN_FLASH_STRING(" angle_deg="))
+        .appendDecimal(command.turnAngleRad * kDegPerRad, 1);
+    reply.append(PN_FLASH_STRING(" azimuth_deg="))
+        .appendDecimal(command.turnAzimuthRad * kDegPerRad, 1);
   }
 }
 
 // `word` as a number in min..max; otherwise an error naming `what`.
-bool parseInRange(const char* word, float min, float max, const char* what,
+bool parseInRange(const char* word, float min, float max, kernel::FlashString what,
                   common::TextBuffer& reply, float& value) {
   float parsed = 0.0f;
   if (!common::parseDecimal(word, parsed)) {
-    reply.append("error: ").append(what).append(" '").append(word).append("' is not a number");
+    reply.append(PN_FLASH_STRING("error: ")).append(what).append(" '").append(word);
+    reply.append(PN_FLASH_STRING("' is not a number"));
     return false;
   }
   if (parsed < min || parsed > max) {
-    reply.append("error: ").append(what).append(' ').append(word).append(" is outside ");
+    reply.append(PN_FLASH_STRING("error: ")).append(what).append(' ').append(word);
+    reply.append(PN_FLASH_STRING(" is outside "));
     reply.appendDecimal(min, 1).append("..").appendDecimal(max, 1);
     return false;
   }
@@ -38,11 +43,12 @@ bool parseInRange(const char* word, float min, float max, const char* what,
   return true;
 }
 
-bool expectWords(uint8_t count, uint8_t wanted, const char* usage, common::TextBuffer& reply) {
+bool expectWords(uint8_t count, uint8_t wanted, kernel::FlashString usage,
+                 common::TextBuffer& reply) {
   if (count == wanted) {
     return true;
   }
-  reply.append("error: usage: ").append(usage);
+  reply.append(PN_FLASH_STRING("error: usage: ")).append(usage);
   return false;
 }
 
@@ -52,8 +58,8 @@ void runConsoleCommand(char* line, MotionCommand& command, common::TextBuffer& r
   const char* words[kMaxWords] = {};
   const uint8_t count = common::splitWords(line, words, kMaxWords);
   if (count == 0 || !common::isSameText(words[0], "motion")) {
-    reply.append("error: unknown command '").append(count == 0 ? "" : words[0]);
-    reply.append("' (commands: motion track|hold|idle|turn)");
+    reply.append(PN_FLASH_STRING("error: unknown command '")).append(count == 0 ? "" : words[0]);
+    reply.append(PN_FLASH_STRING("' (commands: motion track|hold|idle|turn)"));
     return;
   }
   if (count == 1) {
@@ -63,34 +69,34 @@ void runConsoleCommand(char* line, MotionCommand& command, common::TextBuffer& r
   const char* verb = words[1];
   MotionCommand next = {MotionPhase::Idle, 0.0f, 0.0f, 0.0f};
   if (common::isSameText(verb, "track")) {
-    if (!expectWords(count, 3, "motion track <m/s>", reply) ||
-        !parseInRange(words[2], -1.5f, 1.5f, "speed", reply, next.speedMps)) {
+    if (!expectWords(count, 3, PN_FLASH_STRING("motion track <m/s>"), reply) ||
+        !parseInRange(words[2], -1.5f, 1.5f, PN_FLASH_STRING("speed"), reply, next.speedMps)) {
       return;
     }
     next.phase = MotionPhase::TrackSpeed;
   } else if (common::isSameText(verb, "hold")) {
-    if (!expectWords(count, 2, "motion hold", reply)) {
+    if (!expectWords(count, 2, PN_FLASH_STRING("motion hold"), reply)) {
       return;
     }
     next.phase = MotionPhase::HoldStill;
   } else if (common::isSameText(verb, "idle")) {
-    if (!expectWords(count, 2, "motion idle", reply)) {
+    if (!expectWords(count, 2, PN_FLASH_STRING("motion idle"), reply)) {
       return;
     }
   } else if (common::isSameText(verb, "turn")) {
     float angleDeg = 0.0f;
     float azimuthDeg = 0.0f;
-    if (!expectWords(count, 4, "motion turn <angleDeg> <azimuthDeg>", reply) ||
-        !parseInRange(words[2], 0.0f, 180.0f, "angle", reply, angleDeg) ||
-        !parseInRange(words[3], -180.0f, 180.0f, "azimuth", reply, azimuthDeg)) {
+    if (!expectWords(count, 4, PN_FLASH_STRING("motion turn <angleDeg> <azimuthDeg>"), reply) ||
+        !parseInRange(words[2], 0.0f, 180.0f, PN_FLASH_STRING("angle"), reply, angleDeg) ||
+        !parseInRange(words[3], -180.0f, 180.0f, PN_FLASH_STRING("azimuth"), reply, azimuthDeg)) {
       return;
     }
     next.phase = MotionPhase::Turn;
     next.turnAngleRad = angleDeg * kRadPerDeg;
     next.turnAzimuthRad = azimuthDeg * kRadPerDeg;
   } else {
-    reply.append("error: unknown motion command '").append(verb);
-    reply.append("' (track|hold|idle|turn)");
+    reply.append(PN_FLASH_STRING("error: unknown motion command '")).append(verb);
+    reply.append(PN_FLASH_STRING("' (track|hold|idle|turn)"));
     return;
   }
   command = next;

@@ -97,5 +97,6 @@ uint8_t consoleWrite(const char* data, uint8_t length);
 /// Console byte source: none on the native board (its commands come over the rig link), so
 /// always false.
 inline bool consoleRead(uint8_t&) { return false; }
+inline uint16_t consoleInputLost() { return 0; }
 
 }  // namespace board

@@ -78,4 +78,9 @@ uint8_t consoleWrite(const char* data, uint8_t length) {
 
 bool consoleRead(uint8_t& byte) { return ConsoleUart::read(byte); }
 
+uint16_t consoleInputLost() {
+  const avr::UsartErrors errors = ConsoleUart::errors();
+  return static_cast<uint16_t>(errors.rxDropped + errors.overrun);
+}
+
 }  // namespace board

@@ -27,8 +27,8 @@ constexpr uint32_t kCpuHz = 16000000UL;
 constexpr uint32_t kConsoleBaud = 115200UL;
 
 // UART0 (D0/D1) through the 16U2 USB bridge: console now, HIL link later.
-using ConsoleUart = avr::Usart<0, 32, 128>;
-using StatusLed = avr::Pin<avr::PortB, 7>;  // D13, on-board LED
+using ConsoleUart = avr::Usart<0, 64, 128>;  // RX 64: a command line and the next one
+using StatusLed = avr::Pin<avr::PortB, 7>;   // D13, on-board LED
 
 // CC1200 on the SPI bus. SS (PB0) is the chip select, so it stays an output in master mode.
 using RadioSck = avr::Pin<avr::PortB, 1>;    // D52
@@ -130,7 +130,9 @@ void enableRadioInterrupt();
 
 /// Console byte sink: queues up to `length` bytes on UART0 and returns how many fit.
 uint8_t consoleWrite(const char* data, uint8_t length);
-/// Console byte source: takes one byte received on UART0 (32-byte ring), false if none waits.
+/// Console byte source: takes one byte received on UART0 (64-byte ring), false if none waits.
 bool consoleRead(uint8_t& byte);
+/// Console bytes lost so far: receive ring full, or a hardware overrun (wraps).
+uint16_t consoleInputLost();
 
 }  // namespace board

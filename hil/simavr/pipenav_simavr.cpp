@@ -5,11 +5,12 @@
 // Its own program because libsimavr is GPLv3; nothing else in pipenav links it.
 // Usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps] [--pty]
 //                       [--uart-in TEXT] [--uart-in-file FILE] [--adc CHANNEL=MILLIVOLTS]...
-//                       [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S]
+//                       [--uart-in-at S] [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S]
 //                       [--profile-from S]
 //   --timestamps    prefix each UART0 line with the simulated time in seconds
 //   --uart-in       bytes for UART0's receiver, sent 10 ms after reset (simavr paces them)
 //   --uart-in-file  the bytes of FILE for UART0's receiver, after --uart-in's, the same way
+//   --uart-in-at    when the UART input starts, in simulated seconds (default 0.01)
 //   --adc         a constant voltage on an ADC input (0..15), in mV
 //   --mpu6050     an MPU-6050 at rest at TWI address 0x68, data-ready INT on PB4 (robot board)
 //   --encoders    quadrature edges on the robot board's three encoders, per wheel per second
@@ -58,7 +59,8 @@ constexpr uint32_t kDataSpaceOffset = 0x800000;  // avr-gcc places SRAM at 0x800
   std::fprintf(stderr,
                "pipenav-simavr: %s\n"
                "usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps]"
-               " [--pty] [--uart-in TEXT] [--uart-in-file FILE] [--adc CHANNEL=MILLIVOLTS]..."
+               " [--pty] [--uart-in TEXT] [--uart-in-file FILE] [--uart-in-at S]"
+               " [--adc CHANNEL=MILLIVOLTS]..."
                " [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S] [--profile-from S]\n",
                problem);
   std::exit(2);
@@ -273,6 +275,7 @@ int main(int argc, char** argv) {
   std::string uartInput;
   const char* uartInputPath = nullptr;
   std::vector<std::pair<int, uint32_t>> adcInputs;  // (channel, millivolts)
+  double uartInputAtS = 0.01;
   bool withMpu6050 = false;
   double encoderEdgesPerSecond = 0.0;
   double profileFromS = -1.0;
@@ -307,6 +310,12 @@ int main(int argc, char** argv) {
         usage("--adc needs CHANNEL=MILLIVOLTS with CHANNEL 0..15 and 0..5000 mV");
       }
       adcInputs.emplace_back(static_cast<int>(channel), static_cast<uint32_t>(millivolts));
+    } else if (arg == "--uart-in-at" && i + 1 < argc) {
+      char* end = nullptr;
+      uartInputAtS = std::strtod(argv[++i], &end);
+      if (*end != '\0' || uartInputAtS < 0.01) {
+        usage("--uart-in-at needs a time in seconds >= 0.01");
+      }
     } else if (arg == "--mpu6050") {
       withMpu6050 = true;
     } else if (arg == "--encoders" && i + 1 < argc) {
@@ -413,11 +422,11 @@ int main(int argc, char** argv) {
 
   const uint64_t limit = static_cast<uint64_t>(seconds * 16e6);
   int state = cpu_Running;
-  // UART input goes in 10 ms after reset, once the firmware has had time to enable its receiver
-  // (simavr drops bytes that arrive before).
+  // UART input goes in 10 ms after reset (or at --uart-in-at), once the firmware has had time to
+  // enable its receiver (simavr drops bytes that arrive before).
   // More bytes than its FIFO holds are fed as the FIFO frees up, checked after every
   // instruction.
-  const uint64_t uartInputCycle = 160000;
+  const auto uartInputCycle = static_cast<uint64_t>(uartInputAtS * 16e6);
   const avr_uart_t* uart0 = findUart0(avr);
   if (uart0 == nullptr && !uartInput.empty()) {
     std::fprintf(stderr, "pipenav-simavr: this libsimavr has no UART0 to feed\n");

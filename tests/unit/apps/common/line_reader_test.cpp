@@ -161,17 +161,52 @@ TEST_F(ConsoleInputTest, WithoutAHandlerEveryLineGetsAnError) {
   EXPECT_EQ(output, "error: this image takes no commands\r\n");
 }
 
+uint16_t lostBytes = 0;
+uint16_t fakeLossCounter() { return lostBytes; }
+
+// "motion track 0.2\nmotion id" waited in the ring when "le\nmo" was lost; "tion hold\n" came
+// after. Neither the waiting bytes nor the spliced "motion idtion hold" may run.
+TEST_F(ConsoleInputTest, LostInputDropsWhatWaitsAndTheSplicedLine) {
+  common::ConsoleService service(&fakeSink, scheduler_, {0, nullptr}, &fakeSource,
+                                 &recordingHandler, &fakeLossCounter);
+  lostBytes = 3;
+  service.run();  // the counter starts at 0 in the service: a loss before its first run counts
+  input = "motion track 0.2\nmotion id";
+  lostBytes = 8;
+  service.run();
+  input += "tion hold\nmotion idle\n";
+  for (int i = 0; i < 5; ++i) {
+    service.run();
+  }
+  EXPECT_EQ(handled, std::vector<std::string>{"motion idle"});
+  EXPECT_EQ(output,
+            "error: console input lost (receive overflow), dropped up to the next line end\r\n"
+            "error: console input lost (receive overflow), dropped up to the next line end\r\n"
+            "ok motion idle\r\n");
+}
+
 uint8_t stuckSink(const char*, uint8_t) { return 0; }
 
-TEST_F(ConsoleInputTest, InputWaitsWhileALineIsBeingSent) {
+TEST_F(ConsoleInputTest, TheNextLineIsHeldWhileAReplyIsBeingSent) {
   common::ConsoleService service(&stuckSink, scheduler_, {0, nullptr}, &fakeSource,
                                  &recordingHandler);
   input = "a\nb\n";
   service.run();  // "a" read and its reply queued; the sink takes nothing
   service.run();
   service.run();
-  EXPECT_EQ(handled, std::vector<std::string>{"a"});
-  EXPECT_EQ(inputRead, 2U) << "\"b\\n\" stays in the source until the reply is out";
+  EXPECT_EQ(handled, std::vector<std::string>{"a"}) << "b's reply waits for a's to go out";
+  EXPECT_EQ(inputRead, 4U) << "\"b\\n\" was read and is held";
+}
+
+TEST_F(ConsoleInputTest, ALineEndingWhileOutputIsBusyIsHeldForItsReply) {
+  common::ConsoleService service(&stuckSink, scheduler_, {0, nullptr}, &fakeSource,
+                                 &recordingHandler);
+  service.console().line().append("a status line");
+  service.console().send();  // the sink takes nothing: busy
+  input = "motion idle\nmotion hold\n";
+  service.run();
+  EXPECT_TRUE(handled.empty()) << "no reply can go out yet";
+  EXPECT_EQ(inputRead, 12U) << "the first line was read and is held; the second waits";
 }
 
 }  // namespace
