@@ -1,7 +1,7 @@
 """The robot image in simavr with the 200 Hz motion controller running: the MPU-6050 model on
 TWI, encoder edges at 0.2 m/s and `motion track 0.2` on the console. Asserts what the bench
 relies on (IMU up, phase 1, bridges armed, no deadline misses or budget overruns in steady
-state) and that the CPU figures are present and consistent; the figures themselves are
+state: after the first second) and that the CPU figures are present and consistent; the figures themselves are
 scripts/bench's `robot_cpu_200hz` line, not bounds here."""
 # SPDX-License-Identifier: Apache-2.0
 from __future__ import annotations
@@ -67,9 +67,9 @@ def test_no_deadline_misses_and_no_budget_overruns_in_steady_state(tracking_run)
         assert last["deadline_misses"] == 0, reports[-1]
         assert last["budget_overruns"] == first["budget_overruns"], (
             f"{task} overran its budget after the first second: {reports}")
-        # The step that enters phase 1 is the one run allowed over budget (docs/control.md).
-        allowed = 1 if task == "control" else 0
-        assert last["budget_overruns"] <= allowed, reports[-1]
+        # In the first second one run may be over: the control step that enters phase 1, the
+        # console run that takes the command (docs/control.md, "CPU use at 200 Hz").
+        assert first["budget_overruns"] <= 1, reports[0]
 
 
 def test_cpu_lines_are_present_and_consistent(tracking_run):
