@@ -17,7 +17,9 @@ def test_native_robot_runs_for_the_requested_simulated_time(native_bin):
     assert lines[0].startswith("pipenav robot board=native fw=")
     assert lines[0].endswith(" radio=ok imu=ok"), lines[0]
     kernel = [line for line in lines if line.startswith("kernel ")]
-    assert [line.split()[1] for line in kernel] == ["ticks=997", "ticks=1997", "ticks=2997"]
+    # The report starts at console run 200 (tick 996) with its CPU snapshot; the kernel line
+    # follows in the next run, 5 ticks later.
+    assert [line.split()[1] for line in kernel] == ["ticks=1002", "ticks=2002", "ticks=3002"]
     assert all("stack=unmeasured" in line for line in kernel)
 
 
