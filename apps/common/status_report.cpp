@@ -64,7 +64,7 @@ void StatusReport::takeCpuSnapshot() {
 }
 
 // Rounded down, so that shares of disjoint times never add up to more than their union's, and
-// busy = 1000 - idle is the idle share rounded up.
+// busy = 1000 - idle is the busy share rounded up.
 uint16_t StatusReport::tenths(uint32_t cycles) const {
   const uint32_t period = periodCycles_ >> periodShift_;
   const uint32_t part = cycles >> periodShift_;
