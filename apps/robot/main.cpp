@@ -4,6 +4,7 @@
 #include "apps/common/device_health.hpp"
 #include "apps/robot/control/motion_controller.hpp"
 #include "apps/robot/motion_command_frame.hpp"
+#include "apps/robot/motion_console.hpp"
 #include "apps/robot/sensor_fit.hpp"
 #include "board.hpp"
 #include "drivers/analog/sensor_channel.hpp"
@@ -85,9 +86,11 @@ enum TaskIndex : uint8_t {
 };
 
 // name, function, period [ticks], offset [ticks], budget [us]
+// imu: a run that converts a sample measured up to 241 us in simavr with the IMU answering and
+// the encoders' and TWI's interrupts landing in it (docs/control.md, "CPU use at 200 Hz").
 const kernel::TaskSpec kTasks[] = {
     {"radio", &radioTask, 10, 2, 1000},
-    {"imu", &imuTask, 2, 0, 200},
+    {"imu", &imuTask, 2, 0, 300},
     {"control", &controlTask, kControlPeriodTicks, 0, 1500},
     {"sensors", &sensorsTask, kSensorPeriodTicks, 3, 1500},
     {"heartbeat", &heartbeatTask, 500, 0, 20},
@@ -250,7 +253,16 @@ void formatDeviceLines(common::TextBuffer& out, uint8_t index) {
   }
 }
 
-common::ConsoleService consoleService(&board::consoleWrite, scheduler, {2, &formatDeviceLines});
+// ---- Console commands ------------------------------------------------------------------------
+// A command line from the console (the bench's command source on the Mega board): a motion
+// command replaces the one in force, as a rig frame does; the last one from either stays.
+void onConsoleLine(char* line, common::TextBuffer& reply) {
+  robot::runConsoleCommand(line, motionCommand, reply);
+}
+
+common::ConsoleService consoleService(&board::consoleWrite, scheduler, {2, &formatDeviceLines},
+                                      &board::consoleRead, &onConsoleLine,
+                                      &board::consoleInputLost);
 
 void consoleTask() { consoleService.run(); }
 
