@@ -257,7 +257,8 @@ void formatDeviceLines(common::TextBuffer& out, uint8_t index) {
 // A command line from the console (the bench's command source on the Mega board): a motion
 // command replaces the one in force, as a rig frame does; the last one from either stays.
 void onConsoleLine(char* line, common::TextBuffer& reply) {
-  robot::runConsoleCommand(line, motionCommand, reply);
+  robot::runConsoleCommand(line, motionCommand, turnGeometry, reply);
+  controller.setTurnGeometry(turnGeometry.contactRadiusM(), turnGeometry.turnRadiusM());
 }
 
 common::ConsoleService consoleService(&board::consoleWrite, scheduler, {2, &formatDeviceLines},

@@ -9,7 +9,8 @@ bool takeControlCommandFrame(const hil::protocol::ControlCommand& frame, MotionC
   const uint16_t diameterMm = frame.pipeDiameterMm;
   const uint8_t radiusEighths = frame.turnRadiusEighthD;
   if ((diameterMm != 0 && (diameterMm < kMinPipeDiameterMm || diameterMm > kMaxPipeDiameterMm)) ||
-      (radiusEighths != 0 && radiusEighths < kMinTurnRadiusEighthD)) {
+      (radiusEighths != 0 &&
+       (radiusEighths < kMinTurnRadiusEighthD || radiusEighths > kMaxTurnRadiusEighthD))) {
     return false;
   }
   if (diameterMm != 0) {

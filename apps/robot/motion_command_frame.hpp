@@ -28,8 +28,9 @@ constexpr TurnGeometry kBootTurnGeometry = {0.3556f, 1.5f};
 constexpr uint16_t kMinPipeDiameterMm = 200;
 constexpr uint16_t kMaxPipeDiameterMm = 600;
 /// A centreline tighter than half a diameter is not a fitting the body can pass (a tee branch
-/// is 0.75 D), eighths of a diameter.
+/// is 0.75 D), eighths of a diameter; the frame's 6 bits end at 63/8 D.
 constexpr uint8_t kMinTurnRadiusEighthD = 4;
+constexpr uint8_t kMaxTurnRadiusEighthD = 63;
 
 /// Takes `frame` into `command` and `geometry`. A geometry field of 0 keeps the value in force.
 /// False, and both left as they were, when a geometry field is outside the ranges above: the

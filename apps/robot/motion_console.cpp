@@ -9,9 +9,10 @@ namespace {
 
 constexpr float kRadPerDeg = 3.14159265f / 180.0f;
 constexpr float kDegPerRad = 180.0f / 3.14159265f;
-constexpr uint8_t kMaxWords = 4;
+constexpr uint8_t kMaxWords = 6;
 
-void appendCommand(common::TextBuffer& reply, const MotionCommand& command) {
+void appendCommand(common::TextBuffer& reply, const MotionCommand& command,
+                   const TurnGeometry& geometry) {
   reply.append(PN_FLASH_STRING("ok motion phase="))
       .appendUnsigned(static_cast<uint8_t>(command.phase));
   if (command.phase == MotionPhase::TrackSpeed) {
@@ -21,6 +22,9 @@ void appendCommand(common::TextBuffer& reply, const MotionCommand& command) {
         .appendDecimal(command.turnAngleRad * kDegPerRad, 1);
     reply.append(PN_FLASH_STRING(" azimuth_deg="))
         .appendDecimal(command.turnAzimuthRad * kDegPerRad, 1);
+    reply.append(PN_FLASH_STRING(" diameter_mm="))
+        .appendDecimal(geometry.pipeDiameterM * 1000.0f, 0);
+    reply.append(PN_FLASH_STRING(" radius_d=")).appendDecimal(geometry.turnRadiusDiameters, 3);
   }
 }
 
@@ -54,7 +58,8 @@ bool expectWords(uint8_t count, uint8_t wanted, kernel::FlashString usage,
 
 }  // namespace
 
-void runConsoleCommand(char* line, MotionCommand& command, common::TextBuffer& reply) {
+void runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometry,
+                       common::TextBuffer& reply) {
   const char* words[kMaxWords] = {};
   const uint8_t count = common::splitWords(line, words, kMaxWords);
   if (count == 0 || !common::isSameText(words[0], "motion")) {
@@ -63,11 +68,12 @@ void runConsoleCommand(char* line, MotionCommand& command, common::TextBuffer& r
     return;
   }
   if (count == 1) {
-    appendCommand(reply, command);
+    appendCommand(reply, command, geometry);
     return;
   }
   const char* verb = words[1];
   MotionCommand next = {MotionPhase::Idle, 0.0f, 0.0f, 0.0f};
+  TurnGeometry nextGeometry = geometry;
   if (common::isSameText(verb, "track")) {
     if (!expectWords(count, 3, PN_FLASH_STRING("motion track <m/s>"), reply) ||
         !parseInRange(words[2], -1.5f, 1.5f, PN_FLASH_STRING("speed"), reply, next.speedMps)) {
@@ -84,23 +90,34 @@ void runConsoleCommand(char* line, MotionCommand& command, common::TextBuffer& r
       return;
     }
   } else if (common::isSameText(verb, "turn")) {
+    // The fitting's geometry is part of a turn: one run on the previous fitting's would be a
+    // silent mistake (docs/control.md, "Turn generator").
     float angleDeg = 0.0f;
     float azimuthDeg = 0.0f;
-    if (!expectWords(count, 4, PN_FLASH_STRING("motion turn <angleDeg> <azimuthDeg>"), reply) ||
+    float diameterMm = 0.0f;
+    if (!expectWords(count, 6,
+                     PN_FLASH_STRING("motion turn <angleDeg> <azimuthDeg> <diameterMm> <radiusD>"),
+                     reply) ||
         !parseInRange(words[2], 0.0f, 180.0f, PN_FLASH_STRING("angle"), reply, angleDeg) ||
-        !parseInRange(words[3], -180.0f, 180.0f, PN_FLASH_STRING("azimuth"), reply, azimuthDeg)) {
+        !parseInRange(words[3], -180.0f, 180.0f, PN_FLASH_STRING("azimuth"), reply, azimuthDeg) ||
+        !parseInRange(words[4], kMinPipeDiameterMm, kMaxPipeDiameterMm, PN_FLASH_STRING("diameter"),
+                      reply, diameterMm) ||
+        !parseInRange(words[5], kMinTurnRadiusEighthD * 0.125f, kMaxTurnRadiusEighthD * 0.125f,
+                      PN_FLASH_STRING("radius"), reply, nextGeometry.turnRadiusDiameters)) {
       return;
     }
     next.phase = MotionPhase::Turn;
     next.turnAngleRad = angleDeg * kRadPerDeg;
     next.turnAzimuthRad = azimuthDeg * kRadPerDeg;
+    nextGeometry.pipeDiameterM = diameterMm * 0.001f;
   } else {
     reply.append(PN_FLASH_STRING("error: unknown motion command '")).append(verb);
     reply.append(PN_FLASH_STRING("' (track|hold|idle|turn)"));
     return;
   }
   command = next;
-  appendCommand(reply, command);
+  geometry = nextGeometry;
+  appendCommand(reply, command, geometry);
 }
 
 }  // namespace robot

@@ -6,6 +6,7 @@
 
 #include "apps/common/text_buffer.hpp"
 #include "apps/robot/control/motion_command.hpp"
+#include "apps/robot/motion_command_frame.hpp"
 
 namespace robot {
 
@@ -13,10 +14,15 @@ namespace robot {
 ///   motion track <m/s>                 phase 1 at the speed, -1.5..1.5 m/s
 ///   motion hold                        phase 2
 ///   motion idle                        motors off
-///   motion turn <angleDeg> <azimuthDeg>  angle 0..180, azimuth -180..180
+///   motion turn <angleDeg> <azimuthDeg> <diameterMm> <radiusD>
+///                                      angle 0..180, azimuth -180..180, the fitting's pipe
+///                                      diameter and centreline radius in diameters (the
+///                                      ranges of motion_command_frame.hpp)
 ///   motion                             the command in force
-/// On success `command` is replaced and the reply is "ok motion phase=N ..."; otherwise
-/// `command` is unchanged and the reply is "error: ..." naming what was wrong.
-void runConsoleCommand(char* line, MotionCommand& command, common::TextBuffer& reply);
+/// On success `command` (and for a turn `geometry`) is replaced and the reply is
+/// "ok motion phase=N ..."; otherwise both are unchanged and the reply is "error: ..." naming
+/// what was wrong.
+void runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometry,
+                       common::TextBuffer& reply);
 
 }  // namespace robot

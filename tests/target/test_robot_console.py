@@ -14,13 +14,13 @@ def _replies(run) -> list[str]:
 
 
 def test_commands_get_one_reply_each_and_bad_ones_an_error(run_simavr, robot_elf):
-    lines = "motion fly\r\nmotion track 9\r\nmotion turn 90 -45\r\nmotion\r\n"
+    lines = "motion fly\r\nmotion track 9\r\nmotion turn 90 -45 229 0.75\r\nmotion\r\n"
     run = run_simavr(robot_elf, 0.6, extra=("--uart-in-at", "0.3", "--uart-in", lines))
     assert _replies(run) == [
         "error: unknown motion command 'fly' (track|hold|idle|turn)",
         "error: speed 9 is outside -1.5..1.5",
-        "ok motion phase=3 angle_deg=90.0 azimuth_deg=-45.0",
-        "ok motion phase=3 angle_deg=90.0 azimuth_deg=-45.0",
+        "ok motion phase=3 angle_deg=90.0 azimuth_deg=-45.0 diameter_mm=229 radius_d=0.750",
+        "ok motion phase=3 angle_deg=90.0 azimuth_deg=-45.0 diameter_mm=229 radius_d=0.750",
     ], run.uart
 
 

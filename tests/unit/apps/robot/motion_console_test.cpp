@@ -12,6 +12,7 @@ namespace {
 struct Outcome {
   std::string reply;
   robot::MotionCommand command;
+  robot::TurnGeometry geometry;
 };
 
 // The line as the console service hands it over: a writable copy.
@@ -20,9 +21,10 @@ Outcome runLine(const std::string& text,
   std::string line = text;
   char storage[161];
   common::TextBuffer reply(storage, sizeof storage);
-  robot::runConsoleCommand(&line[0], start, reply);
+  robot::TurnGeometry geometry = robot::kBootTurnGeometry;
+  robot::runConsoleCommand(&line[0], start, geometry, reply);
   EXPECT_FALSE(reply.hasOverflowed()) << text;
-  return {reply.text(), start};
+  return {reply.text(), start, geometry};
 }
 
 TEST(MotionConsoleTest, TrackSetsPhaseOneAndTheSpeed) {
@@ -42,11 +44,14 @@ TEST(MotionConsoleTest, HoldIdleAndTurn) {
   const Outcome idle = runLine("motion idle", tracking);
   EXPECT_EQ(idle.reply, "ok motion phase=0");
   EXPECT_EQ(idle.command.phase, robot::MotionPhase::Idle);
-  const Outcome turn = runLine("motion turn 90 -45");
-  EXPECT_EQ(turn.reply, "ok motion phase=3 angle_deg=90.0 azimuth_deg=-45.0");
+  const Outcome turn = runLine("motion turn 90 -45 229 0.75");
+  EXPECT_EQ(turn.reply,
+            "ok motion phase=3 angle_deg=90.0 azimuth_deg=-45.0 diameter_mm=229 radius_d=0.750");
   EXPECT_EQ(turn.command.phase, robot::MotionPhase::Turn);
   EXPECT_NEAR(turn.command.turnAngleRad, 1.5707963f, 1e-6f);
   EXPECT_NEAR(turn.command.turnAzimuthRad, -0.7853982f, 1e-6f);
+  EXPECT_FLOAT_EQ(turn.geometry.pipeDiameterM, 0.229f);
+  EXPECT_FLOAT_EQ(turn.geometry.turnRadiusDiameters, 0.75f);
   EXPECT_EQ(runLine("motion", tracking).reply, "ok motion phase=1 speed_mps=0.300")
       << "a bare 'motion' reports the command in force";
 }
@@ -66,11 +71,17 @@ TEST(MotionConsoleTest, MalformedLinesAreRejectedAndLeaveTheCommandInForce) {
       {"motion track -2", "error: speed -2 is outside -1.5..1.5"},
       {"motion hold now", "error: usage: motion hold"},
       {"motion idle 1", "error: usage: motion idle"},
-      {"motion turn 90", "error: usage: motion turn <angleDeg> <azimuthDeg>"},
-      {"motion turn 200 0", "error: angle 200 is outside 0.0..180.0"},
-      {"motion turn 90 181", "error: azimuth 181 is outside -180.0..180.0"},
-      {"motion turn 90 left", "error: azimuth 'left' is not a number"},
-      {"motion turn 1 2 3 4", "error: usage: motion turn <angleDeg> <azimuthDeg>"},
+      {"motion turn 90",
+       "error: usage: motion turn <angleDeg> <azimuthDeg> <diameterMm> <radiusD>"},
+      {"motion turn 90 -90",
+       "error: usage: motion turn <angleDeg> <azimuthDeg> <diameterMm> <radiusD>"},
+      {"motion turn 200 0 356 1.5", "error: angle 200 is outside 0.0..180.0"},
+      {"motion turn 90 181 356 1.5", "error: azimuth 181 is outside -180.0..180.0"},
+      {"motion turn 90 left 356 1.5", "error: azimuth 'left' is not a number"},
+      {"motion turn 90 0 150 1.5", "error: diameter 150 is outside 200.0..600.0"},
+      {"motion turn 90 0 356 0.25", "error: radius 0.25 is outside 0.5..7.9"},
+      {"motion turn 1 2 3 4 5 6",
+       "error: usage: motion turn <angleDeg> <azimuthDeg> <diameterMm> <radiusD>"},
       {"MOTION idle", "error: unknown command 'MOTION' (commands: motion track|hold|idle|turn)"},
   };
   for (const auto& c : cases) {
@@ -78,6 +89,7 @@ TEST(MotionConsoleTest, MalformedLinesAreRejectedAndLeaveTheCommandInForce) {
     EXPECT_EQ(o.reply, c.reply) << c.line;
     EXPECT_EQ(o.command.phase, robot::MotionPhase::TrackSpeed) << c.line;
     EXPECT_EQ(o.command.speedMps, 0.3f) << c.line;
+    EXPECT_EQ(o.geometry.pipeDiameterM, robot::kBootTurnGeometry.pipeDiameterM) << c.line;
   }
 }
 
