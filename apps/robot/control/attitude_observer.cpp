@@ -12,8 +12,8 @@ namespace {
 constexpr float kStandardGravityMps2 = 9.80665f;
 constexpr float kInverseGravityS2PerM = 1.0f / kStandardGravityMps2;
 constexpr float kSaturationFraction = 0.98f;  // a reading this close to full scale is clipped
-constexpr float kQuietRateRadPerS = 0.05f;    // about 3 deg/s
-constexpr float kQuietAccelMps2 = 0.3f;       // axial acceleration from the wheels
+constexpr Real kQuietRateRadPerS = 0.05f;     // about 3 deg/s
+constexpr Real kQuietAccelMps2 = 0.3f;        // axial acceleration from the wheels
 constexpr float kStoppedRadPerS = 0.3f;       // wheel speed below one count per 20 ms
 constexpr float kSpeedFilterS = 0.04f;        // low-pass of the speed before differencing
 constexpr float kInverseSpeedFilterPerS = 1.0f / kSpeedFilterS;
@@ -22,10 +22,10 @@ constexpr float kMinGravityNorm2 = 24.0f;   // (4.9 m/s^2)^2: half of g is not g
 constexpr uint16_t kAxialConfirmSlots = 2;  // 40 ms of a shut gate: axial slip
 
 // Index of the median of three (integer compares of the float order keys).
-uint8_t medianIndex(const float v[3]) {
-  const int32_t a = orderKey(v[0]);
-  const int32_t b = orderKey(v[1]);
-  const int32_t c = orderKey(v[2]);
+uint8_t medianIndex(const Real v[3]) {
+  const auto a = orderKey(v[0]);
+  const auto b = orderKey(v[1]);
+  const auto c = orderKey(v[2]);
   if (a < b) {
     if (b < c) {
       return 1;
@@ -46,7 +46,7 @@ AttitudeObserver::AttitudeObserver(const ObserverConfig& config) : config_(confi
 
 void AttitudeObserver::setPeriod(float periodS) {
   periodS_ = periodS;
-  slotPeriodS_ = static_cast<float>(kSlots) * periodS;
+  slotPeriodS_ = static_cast<Real>(kSlots) * periodS;
   accelLimitMps2_ = kSaturationFraction * config_.accelRangeMps2;
   gyroLimitRadPerS_ = kSaturationFraction * config_.gyroRangeRadPerS;
   pitchGain_ = slotPeriodS_ / config_.pitchCrossoverS;
@@ -54,39 +54,39 @@ void AttitudeObserver::setPeriod(float periodS) {
   rollGain_ = slotPeriodS_ / config_.rollFilterS;
   biasGain_ = slotPeriodS_ / kBiasFilterS;
   speedGain_ = slotPeriodS_ / kSpeedFilterS;
-  const float inverseWheelRadius = 1.0f / config_.wheelRadiusM;
+  const Real inverseWheelRadius = 1.0f / config_.wheelRadiusM;
   slipThresholdRadPerS_ = config_.slipThresholdMps * inverseWheelRadius;
   tiltZPerRad_ = config_.contactRadiusM * inverseWheelRadius;
   tiltYPerRad_ = 0.866025404f * tiltZPerRad_;
   pitchGateRad_ = config_.axialSlipThresholdMps2 * kInverseGravityS2PerM;
   speedPerWheelSumM_ = config_.wheelRadiusM * (1.0f / 3.0f);
-  const float stale = static_cast<float>(kImuStaleMs) * 0.001f / periodS;
+  const Real stale = static_cast<Real>(kImuStaleMs) * 0.001f / periodS;
   staleSteps_ = stale < 1.0f ? 1U : static_cast<uint16_t>(stale);
 }
 
 void AttitudeObserver::reset() {
   const ObserverConfig config = config_;
-  const float periodS = periodS_;
+  const Real periodS = periodS_;
   *this = AttitudeObserver(config);
   setPeriod(periodS);
 }
 
-void AttitudeObserver::state(float x[4]) const {
+void AttitudeObserver::state(Real x[4]) const {
   x[0] = phiRad_;
   x[1] = psiRad_;
   x[2] = phiRateRadPerS_;
   x[3] = psiRateRadPerS_;
 }
 
-float AttitudeObserver::rollRad() const { return atan2F(sinRoll_, cosRoll_); }
+Real AttitudeObserver::rollRad() const { return atan2F(sinRoll_, cosRoll_); }
 
-void AttitudeObserver::rotateReference(float axisY, float axisZ, float angleRad) {
+void AttitudeObserver::rotateReference(Real axisY, Real axisZ, Real angleRad) {
   // The rotation's component about the horizontal transverse axis is an inclination of the new
   // pipe: it moves from the tilt into the gravity reference. The component about the vertical
   // is in the yaw estimate only as far as the leak left it; the new pipe defines yaw 0.
-  const float pitchTurnRad = angleRad * (axisZ * sinRoll_ - axisY * cosRoll_);
+  const Real pitchTurnRad = angleRad * (axisZ * sinRoll_ - axisY * cosRoll_);
   pipePitchRad_ += pitchTurnRad;
-  const float pitchRad = phiRad_ * sinRoll_ - psiRad_ * cosRoll_ - pitchTurnRad;
+  const Real pitchRad = phiRad_ * sinRoll_ - psiRad_ * cosRoll_ - pitchTurnRad;
   phiRad_ = pitchRad * sinRoll_;
   psiRad_ = -pitchRad * cosRoll_;
 }
@@ -100,12 +100,12 @@ void AttitudeObserver::checkSample(const float accelMps2[3], const float gyroRad
   gyroOk_ = imuFresh;
   if (imuFresh) {
     for (uint8_t i = 0; i < 3; ++i) {
-      if (!absBelow(accelMps2[i], accelLimitMps2_)) {
+      if (!absBelow(static_cast<Real>(accelMps2[i]), accelLimitMps2_)) {
         accelOk_ = false;
         health |= nonFinite(accelMps2[i]) ? observer_health::kImuNonFinite
                                           : observer_health::kAccelSaturated;
       }
-      if (!absBelow(gyroRadPerS[i], gyroLimitRadPerS_)) {
+      if (!absBelow(static_cast<Real>(gyroRadPerS[i]), gyroLimitRadPerS_)) {
         gyroOk_ = false;
         health |= nonFinite(gyroRadPerS[i]) ? observer_health::kImuNonFinite
                                             : observer_health::kGyroSaturated;
@@ -155,7 +155,8 @@ void AttitudeObserver::step(const float accelMps2[3], const float gyroRadPerS[3]
     health |= observer_health::kWheelSlip;
     speedMps_ = slipFreeSpeedMps_;
   } else {
-    speedMps_ = (wheelRadPerS[0] + wheelRadPerS[1] + wheelRadPerS[2]) * speedPerWheelSumM_;
+    speedMps_ = (static_cast<Real>(wheelRadPerS[0]) + wheelRadPerS[1] + wheelRadPerS[2]) *
+                speedPerWheelSumM_;
   }
 
   const bool rateQuiet =
@@ -184,14 +185,14 @@ void AttitudeObserver::step(const float accelMps2[3], const float gyroRadPerS[3]
       // The unobservable component (about the vertical): gyro only, leaking toward zero
       // because the arm springs centre the mean tilt (no steady moment acts about the vertical
       // in a straight pipe).
-      const float leak = yawLeak_ * (phiRad_ * cosRoll_ + psiRad_ * sinRoll_);
+      const Real leak = yawLeak_ * (phiRad_ * cosRoll_ + psiRad_ * sinRoll_);
       phiRad_ -= leak * cosRoll_;
       psiRad_ -= leak * sinRoll_;
       break;
     }
     default: {
       // a = (filtered(k) - filtered(k-1)) / dt = (v - filtered(k-1)) / tau: no division.
-      const float change = speedMps_ - filteredSpeedMps_;
+      const Real change = speedMps_ - filteredSpeedMps_;
       wheelAccelMps2_ = change * kInverseSpeedFilterPerS;
       filteredSpeedMps_ += speedGain_ * change;
       distanceM_ += slotPeriodS_ * speedMps_;
@@ -222,15 +223,15 @@ void AttitudeObserver::checkSlip(const float wheelRadPerS[3]) {
   // Wheel i turns at (v + R_c (omega_y sin(gamma_i) - omega_z cos(gamma_i))) / r_w: the
   // tilt-rate part is taken out with the gyro, so that only slip is left between the wheels.
   // Slip: one corrected wheel apart from the median of the three in kSlipConfirmSlots checks.
-  const float zPart = tiltZPerRad_ * phiRateRadPerS_;
-  const float zHalf = halfOf(zPart);
-  const float yPart = tiltYPerRad_ * psiRateRadPerS_;
-  float corrected[3];
+  const Real zPart = tiltZPerRad_ * phiRateRadPerS_;
+  const Real zHalf = halfOf(zPart);
+  const Real yPart = tiltYPerRad_ * psiRateRadPerS_;
+  Real corrected[3];
   corrected[0] = wheelRadPerS[0] + zPart;
   corrected[1] = wheelRadPerS[1] - (yPart + zHalf);
   corrected[2] = wheelRadPerS[2] + (yPart - zHalf);
   const uint8_t middle = medianIndex(corrected);
-  const float median = corrected[middle];
+  const Real median = corrected[middle];
   bool apart = false;
   for (uint8_t i = 0; i < 3; ++i) {
     if (i != middle && !absBelow(corrected[i] - median, slipThresholdRadPerS_)) {
@@ -245,13 +246,12 @@ void AttitudeObserver::checkSlip(const float wheelRadPerS[3]) {
   slipFreeSpeedMps_ = median * config_.wheelRadiusM;
 }
 
-void AttitudeObserver::fuseAccel(float accelXMps2) {
+void AttitudeObserver::fuseAccel(Real accelXMps2) {
   // f_x = a_x + g (phi sin(roll) - psi cos(roll)) to first order in the tilt; a_x from the
   // wheels. The innovation is also the disagreement of the IMU's and the wheels' axial
   // accelerations (over g): beyond the gate it is slip, not tilt, and is not fused.
-  const float measuredPitch =
-      (accelXMps2 - wheelAccelMps2_) * kInverseGravityS2PerM - pipePitchRad_;
-  const float innovation = measuredPitch - (phiRad_ * sinRoll_ - psiRad_ * cosRoll_);
+  const Real measuredPitch = (accelXMps2 - wheelAccelMps2_) * kInverseGravityS2PerM - pipePitchRad_;
+  const Real innovation = measuredPitch - (phiRad_ * sinRoll_ - psiRad_ * cosRoll_);
   if (!pitchKnown_ || gateClosedSteps_ >= kGateResetSlots) {
     // The first fused sample sets the observable component outright (start-up); a gate shut
     // for 2 s means the estimate itself is off.
@@ -266,18 +266,18 @@ void AttitudeObserver::fuseAccel(float accelXMps2) {
   }
 }
 
-void AttitudeObserver::stepRoll(float accelY, float accelZ) {
+void AttitudeObserver::stepRoll(Real accelY, Real accelZ) {
   // Gravity's specific force in B is g (0, sin(roll), cos(roll)) (the world's convention).
   // Every kRollUpdateSteps slots the new sine and cosine are computed in stages, at most one
   // sqrt or one division per step.
   if (!rollKnown_) {
     gravityYMps2_ = accelY;
     gravityZMps2_ = accelZ;
-    const float norm2 = accelY * accelY + accelZ * accelZ;
+    const Real norm2 = accelY * accelY + accelZ * accelZ;
     if (norm2 < kMinGravityNorm2) {
       return;
     }
-    const float inverse = 1.0f / sqrtF(norm2);
+    const Real inverse = 1.0f / sqrtF(norm2);
     sinRoll_ = accelY * inverse;
     cosRoll_ = accelZ * inverse;
     rollKnown_ = true;

@@ -6,6 +6,8 @@
 
 #include <stdint.h>
 
+#include "apps/robot/control/scalar.hpp"
+
 namespace robot {
 
 /// Health flags of the observer (bit set = condition present in the latest step).
@@ -75,28 +77,33 @@ class AttitudeObserver {
             const float wheelRadPerS[3], float periodS);
 
   /// Tilt about z of B relative to the pipe axis, rad (small-angle estimate).
-  float phiRad() const { return phiRad_; }
+  Real phiRad() const { return phiRad_; }
   /// Tilt about y of B, rad.
-  float psiRad() const { return psiRad_; }
+  Real psiRad() const { return psiRad_; }
   /// d(phi)/dt, rad/s (gyro z less its bias).
-  float phiRateRadPerS() const { return phiRateRadPerS_; }
+  Real phiRateRadPerS() const { return phiRateRadPerS_; }
   /// d(psi)/dt, rad/s (gyro y less its bias).
-  float psiRateRadPerS() const { return psiRateRadPerS_; }
+  Real psiRateRadPerS() const { return psiRateRadPerS_; }
   /// The LQR state x = [phi, psi, phi_dot, psi_dot].
-  void state(float x[4]) const;
+  void state(Real x[4]) const;
 
   /// Roll of B about the pipe axis (wheel 1's angle from left toward up), rad, -pi..pi.
   /// Calls atan2f: for telemetry and phase changes, not for the 200 Hz path.
-  float rollRad() const;
-  float sinRoll() const { return sinRoll_; }
-  float cosRoll() const { return cosRoll_; }
+  Real rollRad() const;
+  Real sinRoll() const { return sinRoll_; }
+  Real cosRoll() const { return cosRoll_; }
 
   /// Speed along the pipe from the wheels, m/s (mean; median when a wheel slips).
-  float speedMps() const { return speedMps_; }
+  Real speedMps() const { return speedMps_; }
   /// Distance travelled since reset(), m.
-  float distanceM() const { return distanceM_; }
+  Real distanceM() const { return distanceM_; }
   /// Axial acceleration from the filtered wheel speed, m/s^2.
-  float wheelAccelMps2() const { return wheelAccelMps2_; }
+  Real wheelAccelMps2() const { return wheelAccelMps2_; }
+
+  /// The slow part (0..kSlots-1) the latest step() ran: 0 accelerometer fusion and bias, 1 slip
+  /// check, 2 pitch correction and yaw leak, 3 speed filter, odometry and roll. A caller with
+  /// slow work of its own can put it into the lightest slot.
+  uint8_t slotRun() const { return static_cast<uint8_t>((slot_ + kSlots - 1U) & (kSlots - 1U)); }
 
   /// observer_health flags of the latest step.
   uint8_t health() const { return health_; }
@@ -107,56 +114,56 @@ class AttitudeObserver {
   /// axis becomes the pipe's inclination (subtracted from the accelerometer's tilt from now on),
   /// the part about the vertical is dropped with the yaw estimate (small-angle model: valid
   /// for inclinations up to about 20 deg).
-  void rotateReference(float axisY, float axisZ, float angleRad);
+  void rotateReference(Real axisY, Real axisZ, Real angleRad);
   /// Inclination of the pipe in the observable plane that the turns so far added, rad.
-  float pipePitchRad() const { return pipePitchRad_; }
+  Real pipePitchRad() const { return pipePitchRad_; }
 
   /// Gyro bias estimate about y and z, rad/s (learnt while the body is quiet and stopped).
-  float gyroBiasYRadPerS() const { return biasYRadPerS_; }
-  float gyroBiasZRadPerS() const { return biasZRadPerS_; }
+  Real gyroBiasYRadPerS() const { return biasYRadPerS_; }
+  Real gyroBiasZRadPerS() const { return biasZRadPerS_; }
 
  private:
   void checkSample(const float accelMps2[3], const float gyroRadPerS[3], bool imuFresh);
-  void fuseAccel(float accelXMps2);
+  void fuseAccel(Real accelXMps2);
   void checkSlip(const float wheelRadPerS[3]);
-  void stepRoll(float accelY, float accelZ);
+  void stepRoll(Real accelY, Real accelZ);
 
   ObserverConfig config_;
-  float periodS_ = 0.0f;
+  Real periodS_ = 0.0f;
   // Per-step coefficients (setPeriod(), updateRollTerms()): no division in step(). "Slot"
   // gains are for work done every kSlots steps.
-  float accelLimitMps2_ = 0.0f;
-  float gyroLimitRadPerS_ = 0.0f;
-  float slotPeriodS_ = 0.0f;  // kSlots dt
-  float pitchGain_ = 0.0f;    // kSlots dt / pitchCrossoverS
-  float yawLeak_ = 0.0f;      // kSlots dt / yawLeakS
-  float rollGain_ = 0.0f;     // kSlots dt / rollFilterS
-  float biasGain_ = 0.0f;     // kSlots dt / 4 s
-  float speedGain_ = 0.0f;    // kSlots dt / 40 ms
-  float slipThresholdRadPerS_ = 0.0f;
-  float tiltYPerRad_ = 0.0f;        // R_c / r_w sqrt(3)/2: wheel rad/s per rad/s of omega_y
-  float tiltZPerRad_ = 0.0f;        // R_c / r_w
-  float pitchGateRad_ = 0.0f;       // axialSlipThresholdMps2 / g
-  float speedPerWheelSumM_ = 0.0f;  // r_w / 3
-  uint16_t staleSteps_ = 0;         // kImuStaleMs in steps
+  Real accelLimitMps2_ = 0.0f;
+  Real gyroLimitRadPerS_ = 0.0f;
+  Real slotPeriodS_ = 0.0f;  // kSlots dt
+  Real pitchGain_ = 0.0f;    // kSlots dt / pitchCrossoverS
+  Real yawLeak_ = 0.0f;      // kSlots dt / yawLeakS
+  Real rollGain_ = 0.0f;     // kSlots dt / rollFilterS
+  Real biasGain_ = 0.0f;     // kSlots dt / 4 s
+  Real speedGain_ = 0.0f;    // kSlots dt / 40 ms
+  Real slipThresholdRadPerS_ = 0.0f;
+  Real tiltYPerRad_ = 0.0f;        // R_c / r_w sqrt(3)/2: wheel rad/s per rad/s of omega_y
+  Real tiltZPerRad_ = 0.0f;        // R_c / r_w
+  Real pitchGateRad_ = 0.0f;       // axialSlipThresholdMps2 / g
+  Real speedPerWheelSumM_ = 0.0f;  // r_w / 3
+  uint16_t staleSteps_ = 0;        // kImuStaleMs in steps
 
-  float phiRad_ = 0.0f;
-  float psiRad_ = 0.0f;
-  float pipePitchRad_ = 0.0f;
-  float pitchCorrectionRad_ = 0.0f;  // computed in slot 0, applied in slot 1
-  float phiRateRadPerS_ = 0.0f;
-  float psiRateRadPerS_ = 0.0f;
-  float gyroYRadPerS_ = 0.0f;  // last good raw rates
-  float gyroZRadPerS_ = 0.0f;
-  float biasYRadPerS_ = 0.0f;
-  float biasZRadPerS_ = 0.0f;
+  Real phiRad_ = 0.0f;
+  Real psiRad_ = 0.0f;
+  Real pipePitchRad_ = 0.0f;
+  Real pitchCorrectionRad_ = 0.0f;  // computed in slot 0, applied in slot 1
+  Real phiRateRadPerS_ = 0.0f;
+  Real psiRateRadPerS_ = 0.0f;
+  Real gyroYRadPerS_ = 0.0f;  // last good raw rates
+  Real gyroZRadPerS_ = 0.0f;
+  Real biasYRadPerS_ = 0.0f;
+  Real biasZRadPerS_ = 0.0f;
 
-  float gravityYMps2_ = 0.0f;  // low-passed specific force in the y-z plane
-  float gravityZMps2_ = 0.0f;
-  float rollNorm2_ = 0.0f;  // staged roll update: |g|^2, |g|, 1/|g|
-  float rollNorm_ = 0.0f;
-  float sinRoll_ = 1.0f;  // roll 90 deg until known
-  float cosRoll_ = 0.0f;
+  Real gravityYMps2_ = 0.0f;  // low-passed specific force in the y-z plane
+  Real gravityZMps2_ = 0.0f;
+  Real rollNorm2_ = 0.0f;  // staged roll update: |g|^2, |g|, 1/|g|
+  Real rollNorm_ = 0.0f;
+  Real sinRoll_ = 1.0f;  // roll 90 deg until known
+  Real cosRoll_ = 0.0f;
   uint8_t rollStage_ = 0;
   uint8_t rollCountdown_ = 0;
   uint8_t slot_ = 0;
@@ -165,15 +172,15 @@ class AttitudeObserver {
   bool accelOk_ = false;
   bool gyroOk_ = false;
 
-  float speedMps_ = 0.0f;
-  float filteredSpeedMps_ = 0.0f;
-  float wheelAccelMps2_ = 0.0f;
-  float distanceM_ = 0.0f;
+  Real speedMps_ = 0.0f;
+  Real filteredSpeedMps_ = 0.0f;
+  Real wheelAccelMps2_ = 0.0f;
+  Real distanceM_ = 0.0f;
 
   uint16_t stepsSinceImu_ = 0;
   uint16_t gateClosedSteps_ = 0;  // slots the gate has been shut
   uint8_t slipSlots_ = 0;
-  float slipFreeSpeedMps_ = 0.0f;
+  Real slipFreeSpeedMps_ = 0.0f;
   uint8_t health_ = observer_health::kRollUnknown;
   uint8_t sampleHealth_ = 0;
 };

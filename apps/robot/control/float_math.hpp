@@ -44,6 +44,15 @@ inline int32_t orderKey(float x) {
   return (bits & 0x80000000UL) != 0 ? -magnitude : magnitude;
 }
 
+/// -1, 0 or 1 by the sign of x (+0 and -0 give 0), from the sign bit and a zero test.
+inline int8_t signOf(float x) {
+  const uint32_t bits = bitsOf(x);
+  if ((bits & 0x7FFFFFFFUL) == 0) {
+    return 0;
+  }
+  return (bits & 0x80000000UL) != 0 ? -1 : 1;
+}
+
 /// a < b through orderKey (not for NaN).
 inline bool lessF(float a, float b) { return orderKey(a) < orderKey(b); }
 
@@ -54,6 +63,20 @@ inline float clampF(float x, float low, float high) {
     return low;
   }
   return key > orderKey(high) ? high : x;
+}
+
+/// x clamped to [-limit, limit] (limit > 0, finite): one integer compare; a NaN gives a limit.
+inline float clampAbsF(float x, float limit) {
+  if (absBelow(x, limit)) {
+    return x;
+  }
+  union {
+    float value;
+    uint32_t bits;
+  } v;
+  v.value = limit;
+  v.bits |= bitsOf(x) & 0x80000000UL;
+  return v.value;
 }
 
 /// x / 2 by decrementing the exponent (an integer subtraction instead of a float multiply);
@@ -71,6 +94,38 @@ inline float halfOf(float x) {
   v.bits -= 0x00800000UL;
   return v.value;
 }
+
+#if defined(PIPENAV_CONTROL_DOUBLE_REFERENCE)
+// The same functions in double for the host's double-precision reference build (Real = double,
+// apps/robot/control/scalar.hpp); the float ones above stay for float arguments.
+inline double absF(double x) { return fabs(x); }
+inline uint64_t bitsOf(double x) {
+  union {
+    double value;
+    uint64_t bits;
+  } v;
+  v.value = x;
+  return v.bits;
+}
+inline bool absBelow(double x, double limit) { return fabs(x) < limit; }
+inline bool nonFinite(double x) { return !isfinite(x); }
+inline int64_t orderKey(double x) {
+  const uint64_t bits = bitsOf(x);
+  const int64_t magnitude = static_cast<int64_t>(bits & 0x7FFFFFFFFFFFFFFFULL);
+  return (bits & 0x8000000000000000ULL) != 0 ? -magnitude : magnitude;
+}
+inline bool lessF(double a, double b) { return a < b; }
+inline int8_t signOf(double x) { return x > 0.0 ? 1 : (x < 0.0 ? -1 : 0); }
+inline double clampF(double x, double low, double high) {
+  return x < low ? low : (x > high ? high : x);
+}
+inline double clampAbsF(double x, double limit) { return fabs(x) < limit ? x : copysign(limit, x); }
+inline double halfOf(double x) { return 0.5 * x; }
+inline double sqrtF(double x) { return sqrt(x); }
+inline double atan2F(double y, double x) { return atan2(y, x); }
+inline double sinF(double x) { return sin(x); }
+inline double cosF(double x) { return cos(x); }
+#endif
 
 #if defined(__AVR__)
 inline float sqrtF(float x) { return static_cast<float>(sqrt(static_cast<double>(x))); }

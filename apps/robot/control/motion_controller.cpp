@@ -11,6 +11,7 @@ namespace {
 
 constexpr float kSqrt3Over2 = 0.866025404f;
 constexpr float kMinTurnSpeedMps = 0.02f;
+constexpr uint8_t kBatterySlot = 0;  // AttitudeObserver::slotRun() with the least work
 
 bool active(MotionPhase phase) { return phase != MotionPhase::Idle; }
 
@@ -41,7 +42,7 @@ void MotionController::setPeriod(float periodS) {
   integralStepPerMps_ = config_.pid.kiDutyPerRad * periodS * inverseWheelRadiusPerM_;
   feedforwardPerMpsN_ =
       config_.feedforwardVPerRadPerS * kLqrDriveForcePerVoltNPerV * inverseWheelRadiusPerM_;
-  feedforwardDutyPerNBits_ = 0;
+  feedforwardDutyPerN_ = 0.0f;
 }
 
 ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
@@ -49,7 +50,10 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
     setPeriod(dtS);
   }
   observer_.step(in.accelMps2, in.gyroRadPerS, in.imuFresh, in.wheelRadPerS, periodS_);
-  stabiliser_.setBatteryVoltage(in.batteryV);
+  // A change of the battery's duty scale is worked off in the observer's lightest slot (50 Hz),
+  // one stage per such step; while Idle every step.
+  stabiliser_.setBatteryVoltage(in.batteryV,
+                                observer_.slotRun() == kBatterySlot || !active(phase_));
 
   const MotionPhase commanded = in.command.phase;
   if (commanded != commandPhase_) {
@@ -86,7 +90,7 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
   }
 
   if (phase_ == MotionPhase::TrackSpeed) {
-    targetSpeedMps_ = clampF(in.command.speedMps, -config_.maxSpeedMps, config_.maxSpeedMps);
+    targetSpeedMps_ = clampAbsF(in.command.speedMps, config_.maxSpeedMps);
     if (turnComplete_) {
       // After a turn the command still says Turn: carry on at the turn's speed.
       targetSpeedMps_ = orderKey(rampSpeedMps_) > 0 ? config_.turnSpeedMps : -config_.turnSpeedMps;
@@ -97,17 +101,17 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
   } else if (phase_ == MotionPhase::HoldStill) {
     targetSpeedMps_ = 0.0f;
   }
-  rampSpeedMps_ += clampF(targetSpeedMps_ - rampSpeedMps_, -rampStepMps_, rampStepMps_);
+  rampSpeedMps_ += clampAbsF(targetSpeedMps_ - rampSpeedMps_, rampStepMps_);
 
   if (phase_ == MotionPhase::Turn) {
     // In a fitting the PIDs own the differential: each wheel against its own speed.
-    float setpoint[3];
+    Real setpoint[3];
     stepTurn(setpoint);
     if (fault_ == ControlFault::None) {
-      const float feedforward = rampSpeedMps_ * feedforwardScale();
+      const Real feedforward = rampSpeedMps_ * feedforwardScale();
       for (uint8_t i = 0; i < 3; ++i) {
-        const float duty = pid_[i].update(setpoint[i], in.wheelRadPerS[i], feedforward);
-        out.duty[i] = duty;
+        const Real duty = pid_[i].update(setpoint[i], in.wheelRadPerS[i], feedforward);
+        out.duty[i] = static_cast<float>(duty);
         lastDuty_[i] = duty;
       }
       if (phase_ == MotionPhase::TrackSpeed) {
@@ -140,44 +144,49 @@ void MotionController::stepStraight(ControlOutputs& out) {
   // own speed would hold the wheel-speed differential that a tilt motion needs at zero and
   // freeze the tilt against the LQR; compensating it with the gyro would turn the gyro bias
   // into a steady tilt drift. The differential belongs to the LQR alone.
-  float correction[3] = {0.0f, 0.0f, 0.0f};
+  // The sums, limits and integrators are in Duty (fixed point): integer additions and compares
+  // instead of float calls on the AVR; the multiplies stay in Real (docs/control.md, "AVR cost").
+  Duty correction[3] = {0, 0, 0};
   if (observer_.attitudeValid()) {
-    float x[kLqrStateCount];
+    Real x[kLqrStateCount];
     observer_.state(x);
-    stabiliser_.compute(x, correction);
+    stabiliser_.computeDuty(x, correction);
     out.stabiliserActive = true;
   }
   if (blending_) {
     blend_ += blendStep_;
-    blending_ = lessF(blend_, 1.0f);
-    const float take = blending_ ? blend_ : 1.0f;
-    const float keep = 1.0f - take;
-    for (uint8_t i = 0; i < 3; ++i) {
-      correction[i] = take * correction[i] + keep * handoverDuty_[i];
+    blending_ = lessF(blend_, static_cast<Real>(1.0f));
+    if (blending_) {
+      // take c + (1 - take) h = h + take (c - h): one fixed-point multiply per wheel.
+      const Fraction take = toFraction(blend_);
+      for (uint8_t i = 0; i < 3; ++i) {
+        correction[i] = handoverDuty_[i] + scaledDuty(correction[i] - handoverDuty_[i], take);
+      }
     }
   }
   // Feed-forward of the common speed along the no-load speed line at the measured battery
   // voltage. The differential is not fed forward: that would cancel the back-EMF damping the
   // LQR was designed with. The three PIDs see the same error: its terms are formed once, in
   // m/s with 1/r_w folded into the gains.
-  const float speedErrorMps = rampSpeedMps_ - observer_.speedMps();
-  const float feedforward = rampSpeedMps_ * feedforwardScale();
+  const Real speedErrorMps = rampSpeedMps_ - observer_.speedMps();
+  const Real feedforward = rampSpeedMps_ * feedforwardScale();
   if (!pid_[0].hasDerivative()) {
-    const float proportional = proportionalPerMps_ * speedErrorMps;
-    const float integralStep = integralStepPerMps_ * speedErrorMps;
-    const float base = feedforward + proportional;
+    const Duty base = toDuty(feedforward + proportionalPerMps_ * speedErrorMps);
+    const Duty integralStep = toDuty(integralStepPerMps_ * speedErrorMps);
+    const int8_t errorSign = signOf(speedErrorMps);
     for (uint8_t i = 0; i < 3; ++i) {
-      const float duty = pid_[i].updateBase(base + correction[i], integralStep, speedErrorMps);
-      out.duty[i] = duty;
+      const Real duty =
+          dutyToReal(pid_[i].updateDuty(base + correction[i], integralStep, errorSign));
+      out.duty[i] = static_cast<float>(duty);
       lastDuty_[i] = duty;
     }
     return;
   }
-  const float setpoint = rampSpeedMps_ * inverseWheelRadiusPerM_;
-  const float measured = observer_.speedMps() * inverseWheelRadiusPerM_;
+  const Real setpoint = rampSpeedMps_ * inverseWheelRadiusPerM_;
+  const Real measured = observer_.speedMps() * inverseWheelRadiusPerM_;
   for (uint8_t i = 0; i < 3; ++i) {
-    const float duty = pid_[i].update(setpoint, measured, feedforward + correction[i]);
-    out.duty[i] = duty;
+    const Real duty = pid_[i].update(setpoint, measured, feedforward + dutyToReal(correction[i]));
+    out.duty[i] = static_cast<float>(duty);
     lastDuty_[i] = duty;
   }
 }
@@ -201,8 +210,8 @@ void MotionController::enter(MotionPhase phase, const ControlInputs& in) {
   if (phase == MotionPhase::Turn) {
     startTurn(in.command);
     // The turn's PIDs own the differential speeds: each takes over its wheel's duty as it is.
-    const float common = rampSpeedMps_ * inverseWheelRadiusPerM_;
-    const float feedforward = rampSpeedMps_ * feedforwardScale();
+    const Real common = rampSpeedMps_ * inverseWheelRadiusPerM_;
+    const Real feedforward = rampSpeedMps_ * feedforwardScale();
     for (uint8_t i = 0; i < 3; ++i) {
       pid_[i].track(lastDuty_[i], common, in.wheelRadPerS[i], feedforward);
     }
@@ -211,13 +220,13 @@ void MotionController::enter(MotionPhase phase, const ControlInputs& in) {
   }
 }
 
-float MotionController::feedforwardScale() {
+Real MotionController::feedforwardScale() {
   // Duty per m/s of common speed: dutyPerN * kLqrDriveForcePerVoltNPerV is 1 / V_battery.
   // Recomputed when that changes.
-  const uint32_t bits = bitsOf(stabiliser_.dutyPerN());
-  if (bits != feedforwardDutyPerNBits_) {
-    feedforwardDutyPerNBits_ = bits;
-    feedforwardScale_ = feedforwardPerMpsN_ * stabiliser_.dutyPerN();
+  const Real dutyPerN = stabiliser_.dutyPerN();
+  if (bitsOf(dutyPerN) != bitsOf(feedforwardDutyPerN_)) {
+    feedforwardDutyPerN_ = dutyPerN;
+    feedforwardScale_ = feedforwardPerMpsN_ * dutyPerN;
   }
   return feedforwardScale_;
 }
@@ -227,12 +236,12 @@ void MotionController::handOverToStraight() {
   // so the differential part of the present duty is handed to a term that fades out while the
   // LQR correction fades in: no step in any duty, and no differential left in the integrators
   // to fight the LQR.
-  const float mean = (lastDuty_[0] + lastDuty_[1] + lastDuty_[2]) * (1.0f / 3.0f);
-  const float common = rampSpeedMps_ * inverseWheelRadiusPerM_;
-  const float feedforward = rampSpeedMps_ * feedforwardScale();
-  const float measured = observer_.speedMps() * inverseWheelRadiusPerM_;
+  const Real mean = (lastDuty_[0] + lastDuty_[1] + lastDuty_[2]) * (1.0f / 3.0f);
+  const Real common = rampSpeedMps_ * inverseWheelRadiusPerM_;
+  const Real feedforward = rampSpeedMps_ * feedforwardScale();
+  const Real measured = observer_.speedMps() * inverseWheelRadiusPerM_;
   for (uint8_t i = 0; i < 3; ++i) {
-    handoverDuty_[i] = lastDuty_[i] - mean;
+    handoverDuty_[i] = toDuty(lastDuty_[i] - mean);
     pid_[i].track(mean, common, measured, feedforward);
   }
   blend_ = 0.0f;
@@ -244,12 +253,12 @@ void MotionController::startTurn(const MotionCommand& command) {
   // The azimuth is measured from up toward the robot's right; up is at (90 deg - roll) from
   // y_B toward z_B, so the side the pipe turns to is at azimuth + 90 deg - roll in B, and the
   // pipe frame turns about (0, -sin side, cos side) (docs/world-model.md, "Turning").
-  const float sinAzimuth = sinF(command.turnAzimuthRad);
-  const float cosAzimuth = cosF(command.turnAzimuthRad);
-  const float sinRoll = observer_.sinRoll();
-  const float cosRoll = observer_.cosRoll();
-  const float sinSide = cosAzimuth * cosRoll + sinAzimuth * sinRoll;
-  const float cosSide = cosAzimuth * sinRoll - sinAzimuth * cosRoll;
+  const Real sinAzimuth = sinF(command.turnAzimuthRad);
+  const Real cosAzimuth = cosF(command.turnAzimuthRad);
+  const Real sinRoll = observer_.sinRoll();
+  const Real cosRoll = observer_.cosRoll();
+  const Real sinSide = cosAzimuth * cosRoll + sinAzimuth * sinRoll;
+  const Real cosSide = cosAzimuth * sinRoll - sinAzimuth * cosRoll;
   turnAxisY_ = -sinSide;
   turnAxisZ_ = cosSide;
   turnInverseRadiusPerM_ = 1.0f / config_.turnRadiusM;
@@ -258,7 +267,7 @@ void MotionController::startTurn(const MotionCommand& command) {
   turnPlannedRad_ = 0.0f;
   turnRateRadPerS_ = 0.0f;
   turnElapsedS_ = 0.0f;
-  float speedMps = absF(command.speedMps);
+  Real speedMps = absF(command.speedMps);
   if (speedMps < kMinTurnSpeedMps) {
     speedMps = config_.turnSpeedMps;
   }
@@ -266,29 +275,29 @@ void MotionController::startTurn(const MotionCommand& command) {
   turnTimeoutS_ = 2.0f * turnAngleRad_ * config_.turnRadiusM / speedMps + config_.turnTimeMarginS;
 }
 
-void MotionController::stepTurn(float wheelSetpointRadPerS[3]) {
+void MotionController::stepTurn(Real wheelSetpointRadPerS[3]) {
   turnElapsedS_ += periodS_;
   // Error check: the rotation about the turn axis, integrated from the gyro.
   turnRotationRad_ += periodS_ * (turnAxisY_ * observer_.psiRateRadPerS() +
                                   turnAxisZ_ * observer_.phiRateRadPerS());
   // Trajectory: the pipe's centreline turns by 1/R per metre travelled.
-  const float travelledM = absF(observer_.distanceM() - turnStartDistanceM_);
-  float planned = travelledM * turnInverseRadiusPerM_;
-  float plannedRate = absF(rampSpeedMps_) * turnInverseRadiusPerM_;
+  const Real travelledM = absF(observer_.distanceM() - turnStartDistanceM_);
+  Real planned = travelledM * turnInverseRadiusPerM_;
+  Real plannedRate = absF(rampSpeedMps_) * turnInverseRadiusPerM_;
   if (planned >= turnAngleRad_) {
     planned = turnAngleRad_;
     plannedRate = 0.0f;
   }
   turnPlannedRad_ = planned;
   // The feed-forward rate is slewed so that the wheel differential builds up smoothly.
-  const float slewRadPerS = config_.turnRateSlewRadPerS2 * periodS_;
+  const Real slewRadPerS = config_.turnRateSlewRadPerS2 * periodS_;
   turnRateRadPerS_ += clampF(plannedRate - turnRateRadPerS_, -slewRadPerS, slewRadPerS);
-  const float rateCommand =
+  const Real rateCommand =
       turnRateRadPerS_ + config_.turnRotationGainPerS * (planned - turnRotationRad_);
   // Wheel i's contact speed is v + R_c (omega_y sin(gamma_i) - omega_z cos(gamma_i)).
-  const float rcY = contactRadiusM_ * turnAxisY_ * rateCommand;
-  const float rcZ = contactRadiusM_ * turnAxisZ_ * rateCommand;
-  const float v = rampSpeedMps_;
+  const Real rcY = contactRadiusM_ * turnAxisY_ * rateCommand;
+  const Real rcZ = contactRadiusM_ * turnAxisZ_ * rateCommand;
+  const Real v = rampSpeedMps_;
   wheelSetpointRadPerS[0] = (v - rcZ) * inverseWheelRadiusPerM_;
   wheelSetpointRadPerS[1] = (v + kSqrt3Over2 * rcY + 0.5f * rcZ) * inverseWheelRadiusPerM_;
   wheelSetpointRadPerS[2] = (v - kSqrt3Over2 * rcY + 0.5f * rcZ) * inverseWheelRadiusPerM_;

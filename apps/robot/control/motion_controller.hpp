@@ -77,22 +77,22 @@ class MotionController {
   const Stabiliser& stabiliser() const { return stabiliser_; }
   const WheelPid& pid(uint8_t wheel) const { return pid_[wheel]; }
   /// Speed set-point after the ramp, m/s.
-  float rampedSpeedMps() const { return rampSpeedMps_; }
+  Real rampedSpeedMps() const { return rampSpeedMps_; }
   /// Turn: rotation measured about the turn axis since the turn started, rad.
-  float turnRotationRad() const { return turnRotationRad_; }
+  Real turnRotationRad() const { return turnRotationRad_; }
   /// Turn: rotation the generator plans now, rad.
-  float turnPlannedRad() const { return turnPlannedRad_; }
+  Real turnPlannedRad() const { return turnPlannedRad_; }
   /// Turn: seconds since it started, and its bound.
-  float turnElapsedS() const { return turnElapsedS_; }
-  float turnTimeoutS() const { return turnTimeoutS_; }
+  Real turnElapsedS() const { return turnElapsedS_; }
+  Real turnTimeoutS() const { return turnTimeoutS_; }
 
  private:
   void setPeriod(float periodS);
   void enter(MotionPhase phase, const ControlInputs& in);
   void handOverToStraight();
-  float feedforwardScale();
+  Real feedforwardScale();
   void startTurn(const MotionCommand& command);
-  void stepTurn(float wheelSetpointRadPerS[3]);
+  void stepTurn(Real wheelSetpointRadPerS[3]);
   void stepStraight(ControlOutputs& out);
 
   MotionControllerConfig config_;
@@ -100,39 +100,39 @@ class MotionController {
   Stabiliser stabiliser_;
   WheelPid pid_[3];
 
-  float periodS_ = 0.0f;
-  float rampStepMps_ = 0.0f;
-  float blendStep_ = 0.0f;
-  float inverseWheelRadiusPerM_ = 0.0f;
-  float proportionalPerMps_ = 0.0f;  // kp / r_w
-  float integralStepPerMps_ = 0.0f;  // ki dt / r_w
-  float feedforwardPerMpsN_ = 0.0f;  // feed-forward V/(rad/s) * 2.358 N/V / r_w
-  float contactRadiusM_ = 0.0f;
+  Real periodS_ = 0.0f;
+  Real rampStepMps_ = 0.0f;
+  Real blendStep_ = 0.0f;
+  Real inverseWheelRadiusPerM_ = 0.0f;
+  Real proportionalPerMps_ = 0.0f;  // kp / r_w
+  Real integralStepPerMps_ = 0.0f;  // ki dt / r_w
+  Real feedforwardPerMpsN_ = 0.0f;  // feed-forward V/(rad/s) * 2.358 N/V / r_w
+  Real contactRadiusM_ = 0.0f;
 
   MotionPhase commandPhase_ = MotionPhase::Idle;  // the command's phase at the previous step
   MotionPhase phase_ = MotionPhase::Idle;
   ControlFault fault_ = ControlFault::None;
   bool turnComplete_ = false;
-  float targetSpeedMps_ = 0.0f;
-  float rampSpeedMps_ = 0.0f;
-  float lastDuty_[3] = {0.0f, 0.0f, 0.0f};
-  float attitudeInvalidS_ = 0.0f;
-  float feedforwardScale_ = 0.0f;  // duty per wheel rad/s of the feed-forward
-  uint32_t feedforwardDutyPerNBits_ = 0;
-  float blend_ = 1.0f;  // weight of the LQR correction, 0..1 after a hand-over
+  Real targetSpeedMps_ = 0.0f;
+  Real rampSpeedMps_ = 0.0f;
+  Real lastDuty_[3] = {0.0f, 0.0f, 0.0f};
+  Real attitudeInvalidS_ = 0.0f;
+  Real feedforwardScale_ = 0.0f;     // duty per wheel rad/s of the feed-forward
+  Real feedforwardDutyPerN_ = 0.0f;  // dutyPerN() the scale was computed for
+  Real blend_ = 1.0f;                // weight of the LQR correction, 0..1 after a hand-over
   bool blending_ = false;
-  float handoverDuty_[3] = {0.0f, 0.0f, 0.0f};
+  Duty handoverDuty_[3] = {0, 0, 0};
 
-  float turnAngleRad_ = 0.0f;
-  float turnAxisY_ = 0.0f;  // unit turn axis in B
-  float turnAxisZ_ = 0.0f;
-  float turnInverseRadiusPerM_ = 0.0f;
-  float turnStartDistanceM_ = 0.0f;
-  float turnRotationRad_ = 0.0f;
-  float turnPlannedRad_ = 0.0f;
-  float turnRateRadPerS_ = 0.0f;
-  float turnElapsedS_ = 0.0f;
-  float turnTimeoutS_ = 0.0f;
+  Real turnAngleRad_ = 0.0f;
+  Real turnAxisY_ = 0.0f;  // unit turn axis in B
+  Real turnAxisZ_ = 0.0f;
+  Real turnInverseRadiusPerM_ = 0.0f;
+  Real turnStartDistanceM_ = 0.0f;
+  Real turnRotationRad_ = 0.0f;
+  Real turnPlannedRad_ = 0.0f;
+  Real turnRateRadPerS_ = 0.0f;
+  Real turnElapsedS_ = 0.0f;
+  Real turnTimeoutS_ = 0.0f;
 };
 
 }  // namespace robot

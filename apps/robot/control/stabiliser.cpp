@@ -9,12 +9,12 @@ namespace robot {
 
 namespace {
 
-bool near(float a, float b, float tolerance) { return absF(a - b) <= tolerance; }
+bool near(Real a, Real b, Real tolerance) { return absF(a - b) <= tolerance; }
 
 }  // namespace
 
 Stabiliser::Stabiliser() {
-  float largest = 0.0f;
+  Real largest = 0.0f;
   for (uint8_t i = 0; i < kLqrInputCount; ++i) {
     for (uint8_t j = 0; j < kLqrStateCount; ++j) {
       gain_[i][j] = kernel::progmemRead(&kLqrGain[i][j]);
@@ -23,8 +23,8 @@ Stabiliser::Stabiliser() {
   }
   // The wheel geometry (sum of the columns zero, sin 0 = 0) gives this structure; the generated
   // gains are rounded to six digits, hence the tolerance.
-  const float tolerance = 1e-5f * largest;
-  const float(&k)[kLqrInputCount][kLqrStateCount] = gain_;
+  const Real tolerance = 1e-5f * largest;
+  const Real(&k)[kLqrInputCount][kLqrStateCount] = gain_;
   structured_ =
       near(k[0][1], 0.0f, tolerance) && near(k[0][3], 0.0f, tolerance) &&
       near(k[1][0], -0.5f * k[0][0], tolerance) && near(k[2][0], -0.5f * k[0][0], tolerance) &&
@@ -33,43 +33,82 @@ Stabiliser::Stabiliser() {
   setBatteryVoltage(12.0f);
 }
 
-void Stabiliser::setBatteryVoltage(float batteryV) {
-  if (gainsStale_) {
-    // The second half of a change: the gains in duty (spread over two calls so that no
-    // control step carries both halves).
-    updateDutyGains();
+void Stabiliser::setBatteryVoltage(float batteryV, bool stepAllowed) {
+  if (stage_ == 0) {
+    // Every call: integer compares only (order keys), against the clamp limits and the
+    // hysteresis band around the voltage in use. A NaN reading is clamped to the lower limit.
+    const auto key = orderKey(batteryV);
+    float volts = batteryV;
+    if (!(key > orderKey(kMinBatteryV)) || nonFinite(batteryV)) {
+      volts = kMinBatteryV;
+    } else if (key > orderKey(kMaxBatteryV)) {
+      volts = kMaxBatteryV;
+    }
+    const auto voltsKey = orderKey(volts);
+    if (haveScale_ && voltsKey > bandLowKey_ && voltsKey < bandHighKey_) {
+      return;
+    }
+    newBatteryV_ = volts;
+    stage_ = 1;
+    if (!haveScale_) {
+      stepAllowed = true;  // the first reading: at once
+    }
+  }
+  if (!stepAllowed) {
     return;
   }
-  // Integer compares on the order keys (a NaN reading is clamped to the lower limit).
-  float volts = batteryV;
-  const int32_t key = orderKey(volts);
-  if (!(key > orderKey(kMinBatteryV)) || nonFinite(volts)) {
-    volts = kMinBatteryV;
-  } else if (key > orderKey(kMaxBatteryV)) {
-    volts = kMaxBatteryV;
+  // One stage per allowed call, so that no control step carries more than three float
+  // operations of it: the new scale and band, two Newton steps, the gains in duty in two halves.
+  switch (stage_) {
+    case 1: {
+      const Real changeV = newBatteryV_ - batteryV_;
+      batteryV_ = newBatteryV_;
+      newForcePerDuty_ = kLqrDriveForcePerVoltNPerV * batteryV_;
+      bandLowKey_ = orderKey(batteryV_ - kVoltageHysteresisV);
+      bandHighKey_ = orderKey(batteryV_ + kVoltageHysteresisV);
+      if (!haveScale_ || !absBelow(changeV, static_cast<Real>(kNewtonRangeV))) {
+        // A jump (or the first reading): by division, at once.
+        dutyPerN_ = 1.0f / newForcePerDuty_;
+        haveScale_ = true;
+        updateDutyGains();
+        stage_ = 0;
+        break;
+      }
+      // Two Newton steps y (2 - a y) from the previous reciprocal instead of a division: the
+      // relative error e = 1 - a y0 is below 0.5 V / 9 V, e^4 below 1e-5.
+      newDutyPerN_ = dutyPerN_;
+      stage_ = 2;
+      break;
+    }
+    case 2:
+      newDutyPerN_ = newDutyPerN_ * (2.0f - newForcePerDuty_ * newDutyPerN_);
+      stage_ = 3;
+      break;
+    case 3:
+      dutyPerN_ = newDutyPerN_ * (2.0f - newForcePerDuty_ * newDutyPerN_);
+      stage_ = 4;
+      break;
+    case 4:
+      limitDuty_ = toDuty(kLqrCorrectionMaxN * dutyPerN_);
+      if (!structured_) {
+        updateDutyGains();
+        stage_ = 0;
+        break;
+      }
+      dutyGain_[0][0] = gain_[0][0] * dutyPerN_;
+      dutyGain_[0][2] = gain_[0][2] * dutyPerN_;
+      stage_ = 5;
+      break;
+    default:
+      dutyGain_[1][1] = gain_[1][1] * dutyPerN_;
+      dutyGain_[1][3] = gain_[1][3] * dutyPerN_;
+      stage_ = 0;
+      break;
   }
-  const float changeV = volts - batteryV_;
-  if (haveScale_ && absBelow(changeV, kVoltageHysteresisV)) {
-    return;
-  }
-  const float forcePerDuty = kLqrDriveForcePerVoltNPerV * volts;
-  batteryV_ = volts;
-  if (haveScale_ && absBelow(changeV, kNewtonRangeV)) {
-    // Two Newton steps y (2 - a y) from the previous reciprocal instead of a division: the
-    // relative error e = 1 - a y0 is below 0.5 V / 9 V, e^4 below 1e-5.
-    dutyPerN_ = dutyPerN_ * (2.0f - forcePerDuty * dutyPerN_);
-    dutyPerN_ = dutyPerN_ * (2.0f - forcePerDuty * dutyPerN_);
-    gainsStale_ = true;
-    return;
-  }
-  dutyPerN_ = 1.0f / forcePerDuty;
-  haveScale_ = true;
-  updateDutyGains();
 }
 
 void Stabiliser::updateDutyGains() {
-  gainsStale_ = false;
-  limitDuty_ = kLqrCorrectionMaxN * dutyPerN_;
+  limitDuty_ = toDuty(kLqrCorrectionMaxN * dutyPerN_);
   if (structured_) {
     dutyGain_[0][0] = gain_[0][0] * dutyPerN_;
     dutyGain_[0][2] = gain_[0][2] * dutyPerN_;
@@ -84,29 +123,37 @@ void Stabiliser::updateDutyGains() {
   }
 }
 
-void Stabiliser::compute(const float x[kLqrStateCount], float dutyCorrection[kLqrInputCount]) {
-  float u[kLqrInputCount];
+void Stabiliser::compute(const Real x[kLqrStateCount], Real dutyCorrection[kLqrInputCount]) {
+  Duty d[kLqrInputCount];
+  computeDuty(x, d);
+  for (uint8_t i = 0; i < kLqrInputCount; ++i) {
+    dutyCorrection[i] = dutyToReal(d[i]);
+  }
+}
+
+void Stabiliser::computeDuty(const Real x[kLqrStateCount], Duty dutyCorrection[kLqrInputCount]) {
+  Duty u[kLqrInputCount];
   if (structured_) {
     // u1 = -a, u2 = a/2 - b, u3 = a/2 + b with a = K11 phi + K13 phi_dot, b = K22 psi + K24
     // psi_dot (1-based indices as in docs/control-design.md).
-    const float a = dutyGain_[0][0] * x[0] + dutyGain_[0][2] * x[2];
-    const float b = dutyGain_[1][1] * x[1] + dutyGain_[1][3] * x[3];
-    const float half = halfOf(a);
+    const Duty a = toDuty(dutyGain_[0][0] * x[0] + dutyGain_[0][2] * x[2]);
+    const Duty b = toDuty(dutyGain_[1][1] * x[1] + dutyGain_[1][3] * x[3]);
+    const Duty half = halfDuty(a);
     u[0] = -a;
     u[1] = half - b;
     u[2] = half + b;
   } else {
     for (uint8_t i = 0; i < kLqrInputCount; ++i) {
-      const float* k = dutyGain_[i];
-      u[i] = -(k[0] * x[0] + k[1] * x[1] + k[2] * x[2] + k[3] * x[3]);
+      const Real* k = dutyGain_[i];
+      u[i] = toDuty(-(k[0] * x[0] + k[1] * x[1] + k[2] * x[2] + k[3] * x[3]));
     }
   }
   bool limited = false;
   for (uint8_t i = 0; i < kLqrInputCount; ++i) {
-    float d = u[i];
-    if (!absBelow(d, limitDuty_)) {
+    Duty d = u[i];
+    if (d > limitDuty_ || d < -limitDuty_) {
       limited = true;
-      d = clampF(d, -limitDuty_, limitDuty_);
+      d = clampDuty(d, -limitDuty_, limitDuty_);
     }
     dutyCorrection_[i] = d;
     dutyCorrection[i] = d;

@@ -6,6 +6,8 @@
 
 #include <stdint.h>
 
+#include "apps/robot/control/float_math.hpp"
+#include "apps/robot/control/scalar.hpp"
 #include "apps/robot/lqr_gains.hpp"
 
 namespace robot {
@@ -31,36 +33,47 @@ class Stabiliser {
   /// Copies K from PROGMEM; duty scale for 12 V until setBatteryVoltage().
   Stabiliser();
 
-  /// Battery terminal voltage, V (clamped to kMinBatteryV..kMaxBatteryV). A small change is
-  /// applied over two calls (the scale in the first, the gains in the second).
-  void setBatteryVoltage(float batteryV);
+  /// Battery terminal voltage, V (clamped to kMinBatteryV..kMaxBatteryV), looked at every
+  /// call with integer compares only. A change beyond the hysteresis is latched at once and
+  /// applied in five stages, one per call with `stepAllowed`, so that the caller can put them
+  /// where a step has time to spare: the new band, two Newton steps (the second publishes the
+  /// duty scale), the phi gains, the psi gains; readings are not looked at meanwhile. A jump
+  /// beyond kNewtonRangeV (and the first reading) is applied in its first stage (one division).
+  void setBatteryVoltage(float batteryV, bool stepAllowed = true);
 
   /// x = [phi rad, psi rad, phi_dot rad/s, psi_dot rad/s] -> per-wheel duty corrections.
-  void compute(const float x[kLqrStateCount], float dutyCorrection[kLqrInputCount]);
+  void compute(const Real x[kLqrStateCount], Real dutyCorrection[kLqrInputCount]);
+  /// The same in Duty, for the wheel PIDs' fixed-point sums.
+  void computeDuty(const Real x[kLqrStateCount], Duty dutyCorrection[kLqrInputCount]);
 
   /// The latest clamped force corrections u_i, N (one division: not for the 200 Hz path).
-  float forceN(uint8_t wheel) const { return dutyCorrection_[wheel] / dutyPerN_; }
+  Real forceN(uint8_t wheel) const { return dutyToReal(dutyCorrection_[wheel]) / dutyPerN_; }
   /// True when K has the wheel-geometry structure and compute() takes the short form.
   bool structured() const { return structured_; }
   /// Gain K[wheel][state] as copied from flash.
-  float gain(uint8_t wheel, uint8_t state) const { return gain_[wheel][state]; }
+  Real gain(uint8_t wheel, uint8_t state) const { return gain_[wheel][state]; }
   /// Duty per N at the current battery voltage.
-  float dutyPerN() const { return dutyPerN_; }
+  Real dutyPerN() const { return dutyPerN_; }
   /// True when a wheel's correction was clamped in the latest compute().
   bool limited() const { return limited_; }
 
  private:
   void updateDutyGains();
 
-  float gain_[kLqrInputCount][kLqrStateCount];      // N/rad, N s/rad
-  float dutyGain_[kLqrInputCount][kLqrStateCount];  // gain_ * dutyPerN_
-  float dutyCorrection_[kLqrInputCount] = {0.0f, 0.0f, 0.0f};
-  float limitDuty_ = 0.0f;  // kLqrCorrectionMaxN * dutyPerN_
-  float batteryV_ = 0.0f;
-  float dutyPerN_ = 0.0f;
+  Real gain_[kLqrInputCount][kLqrStateCount];      // N/rad, N s/rad
+  Real dutyGain_[kLqrInputCount][kLqrStateCount];  // gain_ * dutyPerN_
+  Duty dutyCorrection_[kLqrInputCount] = {0, 0, 0};
+  Duty limitDuty_ = 0;  // kLqrCorrectionMaxN * dutyPerN_
+  Real batteryV_ = 0.0f;
+  Real dutyPerN_ = 0.0f;
   bool structured_ = false;
   bool haveScale_ = false;
-  bool gainsStale_ = false;  // dutyPerN_ changed, dutyGain_ not yet
+  Real newBatteryV_ = 0.0f;                    // the latched reading while a change is staged
+  Real newDutyPerN_ = 0.0f;                    // the Newton iterate
+  Real newForcePerDuty_ = 0.0f;                // kLqrDriveForcePerVoltNPerV * the new voltage
+  decltype(orderKey(Real())) bandLowKey_ = 0;  // the hysteresis band around batteryV_
+  decltype(orderKey(Real())) bandHighKey_ = 0;
+  uint8_t stage_ = 0;  // 0 idle; 1 band; 2, 3 Newton steps; 4, 5 gains in duty
   bool limited_ = false;
 };
 

@@ -20,21 +20,20 @@ void WheelPid::configure(const WheelPidGains& gains, float periodS) {
   if (!hasDerivative_) {
     derivativeDuty_ = 0.0f;
   }
-  integralLimitDuty_ = gains.outputMaxDuty - gains.outputMinDuty;
-  maxKey_ = orderKey(gains.outputMaxDuty);
-  minKey_ = orderKey(gains.outputMinDuty);
+  integralLimitDuty_ = toDuty(gains.outputMaxDuty - gains.outputMinDuty);
+  maxDuty_ = toDuty(gains.outputMaxDuty);
+  minDuty_ = toDuty(gains.outputMinDuty);
 }
 
 void WheelPid::reset() {
-  integralDuty_ = 0.0f;
+  integralDuty_ = 0;
   derivativeDuty_ = 0.0f;
   hasMeasurement_ = false;
   saturated_ = false;
 }
 
-float WheelPid::update(const PidErrorTerms& terms, float measuredRadPerS, float feedforwardDuty) {
-  const float errorRadPerS = terms.errorRadPerS;
-  float base = feedforwardDuty + terms.proportionalDuty;
+Real WheelPid::update(const PidErrorTerms& terms, Real measuredRadPerS, Real feedforwardDuty) {
+  Real base = feedforwardDuty + terms.proportionalDuty;
   if (hasDerivative_) {
     if (hasMeasurement_) {
       // On the measurement, not the error: a set-point step gives no derivative kick.
@@ -45,48 +44,25 @@ float WheelPid::update(const PidErrorTerms& terms, float measuredRadPerS, float 
   }
   lastMeasuredRadPerS_ = measuredRadPerS;
   hasMeasurement_ = true;
-  return updateBase(base, terms.integralStepDuty, errorRadPerS);
-}
-
-float WheelPid::updateBase(float baseDuty, float integralStepDuty, float errorRadPerS) {
-  const float base = baseDuty;
-  const float candidate = integralDuty_ + integralStepDuty;
-  const float unclamped = base + candidate;
-  // Conditional integration: integrate unless the output is at a limit and the error pushes
-  // further into it. The integrator also never holds more than the width of the output range.
-  // The compares are on integer order keys (a float compare is a library call on the AVR).
-  const int32_t key = orderKey(unclamped);
-  const bool high = key > maxKey_;
-  const bool low = key < minKey_;
-  const int32_t errorKey = orderKey(errorRadPerS);
-  const bool errorUp = errorKey > 0;
-  const bool errorDown = errorKey < 0;
-  float output = unclamped;
-  if ((high && errorUp) || (low && errorDown)) {
-    output = base + integralDuty_;
-  } else {
-    if (absBelow(candidate, integralLimitDuty_)) {
-      integralDuty_ = candidate;
-    } else {
-      integralDuty_ = clampF(candidate, -integralLimitDuty_, integralLimitDuty_);
-      output = base + integralDuty_;
-    }
+  const Duty duty =
+      updateDuty(toDuty(base), toDuty(terms.integralStepDuty), signOf(terms.errorRadPerS));
+  if (saturated_) {
+    return duty > 0 ? gains_.outputMaxDuty : gains_.outputMinDuty;
   }
-  const int32_t outputKey = orderKey(output);
-  saturated_ = outputKey > maxKey_ || outputKey < minKey_;
-  return saturated_ ? clampF(output, gains_.outputMinDuty, gains_.outputMaxDuty) : output;
+  return dutyToReal(duty);
 }
 
-void WheelPid::track(float outputNowDuty, float setpointRadPerS, float measuredRadPerS,
-                     float feedforwardDuty) {
-  const float output = clampF(outputNowDuty, gains_.outputMinDuty, gains_.outputMaxDuty);
+void WheelPid::track(Real outputNowDuty, Real setpointRadPerS, Real measuredRadPerS,
+                     Real feedforwardDuty) {
+  const Real output = clampF(outputNowDuty, static_cast<Real>(gains_.outputMinDuty),
+                             static_cast<Real>(gains_.outputMaxDuty));
   derivativeDuty_ = 0.0f;
   lastMeasuredRadPerS_ = measuredRadPerS;
   hasMeasurement_ = true;
-  const float errorRadPerS = setpointRadPerS - measuredRadPerS;
+  const Real errorRadPerS = setpointRadPerS - measuredRadPerS;
   // update() adds ki dt e before it outputs: leave that step out here.
-  integralDuty_ =
-      output - feedforwardDuty - gains_.kpDutyPerRadPerS * errorRadPerS - kiStep_ * errorRadPerS;
+  integralDuty_ = toDuty(output - feedforwardDuty - gains_.kpDutyPerRadPerS * errorRadPerS -
+                         kiStep_ * errorRadPerS);
   saturated_ = false;
 }
 

@@ -6,6 +6,8 @@
 
 #include <stdint.h>
 
+#include "apps/robot/control/scalar.hpp"
+
 namespace robot {
 
 /// Gains and limits of a wheel speed PID.
@@ -21,16 +23,18 @@ struct WheelPidGains {
 /// The parts of a PID step that depend on the error only: computed once when several PIDs with
 /// the same gains see the same error (the three wheels in the straight phases).
 struct PidErrorTerms {
-  float errorRadPerS;      ///< set-point - measured
-  float proportionalDuty;  ///< kp * error
-  float integralStepDuty;  ///< ki * dt * error
+  Real errorRadPerS;      ///< set-point - measured
+  Real proportionalDuty;  ///< kp * error
+  Real integralStepDuty;  ///< ki * dt * error
 };
 
 /// One wheel's PID, stepped at a fixed period. The output is
 /// duty = clamp(feedforward + kp e + I - kd d(measured)/dt, min, max), e = set-point - measured.
 /// The feed-forward input carries what the caller adds to the PID (speed feed-forward, the LQR
-/// correction), so the anti-windup sees the real actuator limit. Cost: 6 float operations
-/// (3 with shared error terms, 4 more with the derivative), the limits as integer compares.
+/// correction), so the anti-windup sees the real actuator limit. The integrator, the sums and
+/// the limits are Duty (fixed point, apps/robot/control/scalar.hpp); the multiplies are Real.
+/// Cost: 4 float operations and 3 conversions (4 more float operations with the derivative);
+/// updateDuty(), for a caller that formed the terms itself, is integer arithmetic only.
 class WheelPid {
  public:
   explicit WheelPid(const WheelPidGains& gains = WheelPidGains(), float periodS = 0.005f);
@@ -39,45 +43,59 @@ class WheelPid {
   void configure(const WheelPidGains& gains, float periodS);
 
   /// One step: returns the duty, within [outputMinDuty, outputMaxDuty].
-  float update(float setpointRadPerS, float measuredRadPerS, float feedforwardDuty) {
+  Real update(Real setpointRadPerS, Real measuredRadPerS, Real feedforwardDuty) {
     return update(errorTerms(setpointRadPerS, measuredRadPerS), measuredRadPerS, feedforwardDuty);
   }
   /// The same with the error terms computed beforehand (by this or an identically tuned PID).
-  float update(const PidErrorTerms& terms, float measuredRadPerS, float feedforwardDuty);
-  /// The step for a caller that formed base = feed-forward + kp e itself (no derivative term:
-  /// only for gains with kd = 0): 2 additions.
-  float updateBase(float baseDuty, float integralStepDuty, float errorRadPerS);
+  Real update(const PidErrorTerms& terms, Real measuredRadPerS, Real feedforwardDuty);
+  /// The step for a caller that formed base = feed-forward + kp e (+ derivative) itself, in
+  /// Duty: `errorSign` is the sign of e (-1, 0, 1). Integer arithmetic only (no float).
+  Duty updateDuty(Duty baseDuty, Duty integralStepDuty, int8_t errorSign) {
+    const Duty candidate = integralDuty_ + integralStepDuty;
+    Duty output = baseDuty + candidate;
+    // Conditional integration: integrate unless the output is at a limit and the error pushes
+    // further into it. The integrator also never holds more than the width of the output range.
+    if ((output > maxDuty_ && errorSign > 0) || (output < minDuty_ && errorSign < 0)) {
+      output = baseDuty + integralDuty_;
+    } else if (candidate > integralLimitDuty_ || candidate < -integralLimitDuty_) {
+      integralDuty_ = clampDuty(candidate, -integralLimitDuty_, integralLimitDuty_);
+      output = baseDuty + integralDuty_;
+    } else {
+      integralDuty_ = candidate;
+    }
+    saturated_ = output > maxDuty_ || output < minDuty_;
+    return clampDuty(output, minDuty_, maxDuty_);
+  }
   bool hasDerivative() const { return hasDerivative_; }
   /// The error terms of this PID's gains: 1 subtraction, 2 multiplies.
-  PidErrorTerms errorTerms(float setpointRadPerS, float measuredRadPerS) const {
-    const float error = setpointRadPerS - measuredRadPerS;
+  PidErrorTerms errorTerms(Real setpointRadPerS, Real measuredRadPerS) const {
+    const Real error = setpointRadPerS - measuredRadPerS;
     return PidErrorTerms{error, gains_.kpDutyPerRadPerS * error, kiStep_ * error};
   }
 
   /// Bumpless start: sets the integrator so that update() with these inputs returns
   /// `outputNowDuty` (clamped to the limits), and the derivative state to `measuredRadPerS`.
-  void track(float outputNowDuty, float setpointRadPerS, float measuredRadPerS,
-             float feedforwardDuty);
+  void track(Real outputNowDuty, Real setpointRadPerS, Real measuredRadPerS, Real feedforwardDuty);
 
   /// Integrator and derivative state to zero.
   void reset();
 
-  float integralDuty() const { return integralDuty_; }
+  Real integralDuty() const { return dutyToReal(integralDuty_); }
   /// True when the latest output was clamped.
   bool saturated() const { return saturated_; }
   const WheelPidGains& gains() const { return gains_; }
 
  private:
   WheelPidGains gains_;
-  float kiStep_ = 0.0f;             // ki * dt
-  float derivativeGain_ = 0.0f;     // kd / derivativeFilterS: the filter's output gain
-  float derivativeKeep_ = 0.0f;     // 1 - dt / derivativeFilterS (clamped to >= 0)
-  float integralLimitDuty_ = 0.0f;  // outputMax - outputMin
-  int32_t maxKey_ = 0;              // orderKey of the limits
-  int32_t minKey_ = 0;
-  float integralDuty_ = 0.0f;
-  float derivativeDuty_ = 0.0f;  // filtered -kd d(measured)/dt
-  float lastMeasuredRadPerS_ = 0.0f;
+  Real kiStep_ = 0.0f;          // ki * dt
+  Real derivativeGain_ = 0.0f;  // kd / derivativeFilterS: the filter's output gain
+  Real derivativeKeep_ = 0.0f;  // 1 - dt / derivativeFilterS (clamped to >= 0)
+  Duty integralLimitDuty_ = 0;  // outputMax - outputMin
+  Duty maxDuty_ = 0;            // the output limits
+  Duty minDuty_ = 0;
+  Duty integralDuty_ = 0;
+  Real derivativeDuty_ = 0.0f;  // filtered -kd d(measured)/dt
+  Real lastMeasuredRadPerS_ = 0.0f;
   bool hasMeasurement_ = false;
   bool hasDerivative_ = false;
   bool saturated_ = false;

@@ -70,9 +70,15 @@ TEST(StabiliserTest, BatteryVoltageIsClampedAndHysteretic) {
   const float at12 = s.dutyPerN();
   s.setBatteryVoltage(12.04f);
   EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
-  s.setBatteryVoltage(11.9f);  // Newton steps from the 12-V scale ...
+  s.setBatteryVoltage(11.9f, false);  // latched; the work waits for an allowed call
+  EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
+  s.setBatteryVoltage(11.9f);  // the band, then Newton steps from the 12-V scale, one per call
+  s.setBatteryVoltage(11.9f);
+  EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
+  s.setBatteryVoltage(11.9f);
   EXPECT_NEAR(s.dutyPerN(), 1.0f / (kLqrDriveForcePerVoltNPerV * 11.9f), 1e-5f * s.dutyPerN());
-  s.setBatteryVoltage(11.9f);  // ... and the gains in the next call
+  s.setBatteryVoltage(11.9f);  // ... then the gains in two calls
+  s.setBatteryVoltage(11.9f);
   const float x[4] = {0.02f, 0.0f, 0.0f, 0.0f};
   float duty[3];
   s.compute(x, duty);
