@@ -77,51 +77,11 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
   if (phase_ == MotionPhase::Turn && attitudeInvalidS_ > config_.imuLossFaultS) {
     fault_ = ControlFault::ImuLost;
   }
+  if (fault_ == ControlFault::None && phase_ != MotionPhase::Idle) {
+    stepActive(in, out);
+  }
   if (fault_ != ControlFault::None || phase_ == MotionPhase::Idle) {
-    phase_ = MotionPhase::Idle;
-    for (uint8_t i = 0; i < 3; ++i) {
-      out.duty[i] = 0.0f;
-      lastDuty_[i] = 0.0f;
-    }
-    out.armBridges = false;
-    out.phase = MotionPhase::Idle;
-    out.fault = fault_;
-    return out;
-  }
-
-  if (phase_ == MotionPhase::TrackSpeed) {
-    targetSpeedMps_ = clampAbsF(in.command.speedMps, config_.maxSpeedMps);
-    if (turnComplete_) {
-      // After a turn the command still says Turn: carry on at the turn's speed.
-      targetSpeedMps_ = orderKey(rampSpeedMps_) > 0 ? config_.turnSpeedMps : -config_.turnSpeedMps;
-      if (!absBelow(in.command.speedMps, kMinTurnSpeedMps)) {
-        targetSpeedMps_ = in.command.speedMps;
-      }
-    }
-  } else if (phase_ == MotionPhase::HoldStill) {
-    targetSpeedMps_ = 0.0f;
-  }
-  rampSpeedMps_ += clampAbsF(targetSpeedMps_ - rampSpeedMps_, rampStepMps_);
-
-  if (phase_ == MotionPhase::Turn) {
-    // In a fitting the PIDs own the differential: each wheel against its own speed.
-    Real setpoint[3];
-    stepTurn(setpoint);
-    if (fault_ == ControlFault::None) {
-      const Real feedforward = rampSpeedMps_ * feedforwardScale();
-      for (uint8_t i = 0; i < 3; ++i) {
-        const Real duty = pid_[i].update(setpoint[i], in.wheelRadPerS[i], feedforward);
-        out.duty[i] = static_cast<float>(duty);
-        lastDuty_[i] = duty;
-      }
-      if (phase_ == MotionPhase::TrackSpeed) {
-        handOverToStraight();
-      }
-    }
-  } else {
-    stepStraight(out);
-  }
-  if (fault_ != ControlFault::None) {
+    // Idle, a latched fault, or one raised in this step: duty 0, bridges off.
     phase_ = MotionPhase::Idle;
     for (uint8_t i = 0; i < 3; ++i) {
       out.duty[i] = 0.0f;
@@ -136,6 +96,41 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
   out.phase = phase_;
   out.turnComplete = turnComplete_;
   return out;
+}
+
+void MotionController::stepActive(const ControlInputs& in, ControlOutputs& out) {
+  if (phase_ == MotionPhase::TrackSpeed) {
+    targetSpeedMps_ = clampAbsF(in.command.speedMps, config_.maxSpeedMps);
+    if (turnComplete_) {
+      // After a turn the command still says Turn: carry on at the turn's speed.
+      targetSpeedMps_ = orderKey(rampSpeedMps_) > 0 ? config_.turnSpeedMps : -config_.turnSpeedMps;
+      if (!absBelow(in.command.speedMps, kMinTurnSpeedMps)) {
+        targetSpeedMps_ = in.command.speedMps;
+      }
+    }
+  } else if (phase_ == MotionPhase::HoldStill) {
+    targetSpeedMps_ = 0.0f;
+  }
+  rampSpeedMps_ += clampAbsF(targetSpeedMps_ - rampSpeedMps_, rampStepMps_);
+
+  if (phase_ != MotionPhase::Turn) {
+    stepStraight(out);
+    return;
+  }
+  // In a fitting the PIDs own the differential: each wheel against its own speed.
+  Real setpoint[3];
+  stepTurn(setpoint);
+  if (fault_ == ControlFault::None) {
+    const Real feedforward = rampSpeedMps_ * feedforwardScale();
+    for (uint8_t i = 0; i < 3; ++i) {
+      const Real duty = pid_[i].update(setpoint[i], in.wheelRadPerS[i], feedforward);
+      out.duty[i] = static_cast<float>(duty);
+      lastDuty_[i] = duty;
+    }
+    if (phase_ == MotionPhase::TrackSpeed) {
+      handOverToStraight();
+    }
+  }
 }
 
 void MotionController::stepStraight(ControlOutputs& out) {

@@ -93,6 +93,7 @@ class MotionController {
   Real feedforwardScale();
   void startTurn(const MotionCommand& command);
   void stepTurn(Real wheelSetpointRadPerS[3]);
+  void stepActive(const ControlInputs& in, ControlOutputs& out);
   void stepStraight(ControlOutputs& out);
 
   MotionControllerConfig config_;
