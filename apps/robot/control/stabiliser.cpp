@@ -44,7 +44,7 @@ void Stabiliser::setBatteryVoltage(float batteryV, bool stepAllowed) {
     } else if (key > orderKey(kMaxBatteryV)) {
       volts = kMaxBatteryV;
     }
-    const auto voltsKey = orderKey(volts);
+    const auto voltsKey = orderKey(static_cast<Real>(volts));
     if (haveScale_ && voltsKey > bandLowKey_ && voltsKey < bandHighKey_) {
       return;
     }
