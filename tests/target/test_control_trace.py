@@ -1,7 +1,9 @@
 """The motion controller on the AVR against the host: a sensor trace recorded on the host (the
 controller in closed loop with hil/sim's World on a Table III start) is fed to the AVR build in
 simavr step by step, and the AVR's motor commands must agree with the host's (docs/control.md,
-"AVR against host")."""
+"AVR against host"). The same traces replayed through the control sources compiled in double
+give the precision reference of the float/fixed-point arithmetic (docs/control.md, "AVR
+cost")."""
 # SPDX-License-Identifier: Apache-2.0
 from __future__ import annotations
 
@@ -22,6 +24,12 @@ STEPS = 400  # 2 s at 200 Hz: the Idle -> TrackSpeed hand-over and the settling 
 # duty of 1e-3 (0.1 % of the range, 12 mV on the 12-V bridge). A larger gap means the two builds
 # computed something different (a 16-bit int, a double, a branch taken differently).
 DUTY_TOLERANCE = 1e-3
+# The product arithmetic (float multiplies, Q5.26 fixed-point sums and integrators) against the
+# same sources in double, replaying the same inputs. Measured: 5.8e-6 (400 steps, largest in the
+# 0.2-s hand-over, whose blend weight is a 16-bit fraction) and 3.8e-6 (2000 steps); outside the
+# hand-over about 1e-6. The bound leaves a factor of three; a real loss of precision (a 16-bit
+# integrator, a truncating conversion) gives 1e-4 and more.
+REFERENCE_TOLERANCE = 2e-5
 # simavr passes 500-kbaud bytes at about 41 us each: a 59-byte frame per 2.6 ms (measured).
 SECONDS_PER_STEP = 0.0035
 
@@ -90,6 +98,63 @@ def trace_path(tmp_path_factory) -> Path:
         check=True, timeout=60,
     )
     return path
+
+
+def _record(path: Path, steps: int, speed: float, phi: float, psi: float) -> Path:
+    recorder = _require(BUILD / "host" / "tests" / "target" / "host" / "control_trace_recorder")
+    subprocess.run(
+        [str(recorder), str(path), "--steps", str(steps), "--speed", str(speed), "--phi",
+         str(phi), "--psi", str(psi)],
+        check=True, timeout=60,
+    )
+    return path
+
+
+def _replay(tool: str, trace: Path) -> list[tuple[float, float, float]]:
+    """The duties of each step of `trace` stepped through control_trace_replay[_double]."""
+    exe = _require(BUILD / "host" / "tests" / "target" / "host" / tool)
+    out = subprocess.run([str(exe), str(trace)], check=True, capture_output=True, text=True,
+                         timeout=60).stdout
+    duties = []
+    for k, line in enumerate(out.splitlines()):
+        fields = line.split()
+        assert int(fields[0]) == k, line
+        duties.append(tuple(float(f) for f in fields[1:4]))
+    return duties
+
+
+def _as_float32(value: float) -> float:
+    return struct.unpack("<f", struct.pack("<f", value))[0]
+
+
+@pytest.mark.parametrize(
+    "steps, speed, phi, psi",
+    [(STEPS, 0.2, -13.0, -11.0), (2000, 0.35, -3.0, 3.0)],
+    ids=["table3-2-400-steps", "table3-4-2000-steps"],
+)
+def test_duties_agree_with_the_double_precision_reference(tmp_path, steps, speed, phi, psi):
+    trace = _read_trace(_record(tmp_path / "trace.bin", steps, speed, phi, psi))
+    product = _replay("control_trace_replay", tmp_path / "trace.bin")
+    reference = _replay("control_trace_replay_double", tmp_path / "trace.bin")
+    assert len(product) == len(reference) == steps
+    # The replay is the recorder's controller on the recorder's inputs: the same duties.
+    for k in range(steps):
+        assert tuple(_as_float32(d) for d in product[k]) == trace.duties[k], f"step {k}"
+    assert max(abs(d) for duty in product for d in duty) > 0.05
+    worst = (0.0, 0, 0)
+    for k in range(steps):
+        for wheel in range(3):
+            deviation = abs(product[k][wheel] - reference[k][wheel])
+            if deviation > worst[0]:
+                worst = (deviation, k, wheel)
+    print(
+        f"largest |duty - duty_double| = {worst[0]:.3g} at step {worst[1]} wheel {worst[2]} "
+        f"over {steps} steps"
+    )
+    assert worst[0] <= REFERENCE_TOLERANCE, (
+        f"largest |duty - duty_double| = {worst[0]:.3g} at step {worst[1]} wheel {worst[2]}, "
+        f"above {REFERENCE_TOLERANCE}"
+    )
 
 
 @pytest.fixture(scope="module")
