@@ -71,13 +71,6 @@ void AttitudeObserver::reset() {
   setPeriod(periodS);
 }
 
-void AttitudeObserver::state(Real x[4]) const {
-  x[0] = phiRad_;
-  x[1] = psiRad_;
-  x[2] = phiRateRadPerS_;
-  x[3] = psiRateRadPerS_;
-}
-
 Real AttitudeObserver::rollRad() const { return atan2F(sinRoll_, cosRoll_); }
 
 void AttitudeObserver::rotateReference(Real axisY, Real axisZ, Real angleRad) {
@@ -96,26 +89,30 @@ void AttitudeObserver::checkSample(const float accelMps2[3], const float gyroRad
   // Integer compares; the finite test only runs on a value that already failed the range test
   // (|x| < limit is false for NaN and inf too).
   uint8_t health = 0;
-  accelOk_ = imuFresh;
-  gyroOk_ = imuFresh;
+  bool accelOk = imuFresh;
+  bool gyroOk = imuFresh;
   if (imuFresh) {
+    const Real accelLimit = accelLimitMps2_;
+    const Real gyroLimit = gyroLimitRadPerS_;
     for (uint8_t i = 0; i < 3; ++i) {
-      if (!absBelow(static_cast<Real>(accelMps2[i]), accelLimitMps2_)) {
-        accelOk_ = false;
+      if (!absBelow(static_cast<Real>(accelMps2[i]), accelLimit)) {
+        accelOk = false;
         health |= nonFinite(accelMps2[i]) ? observer_health::kImuNonFinite
                                           : observer_health::kAccelSaturated;
       }
-      if (!absBelow(static_cast<Real>(gyroRadPerS[i]), gyroLimitRadPerS_)) {
-        gyroOk_ = false;
+      if (!absBelow(static_cast<Real>(gyroRadPerS[i]), gyroLimit)) {
+        gyroOk = false;
         health |= nonFinite(gyroRadPerS[i]) ? observer_health::kImuNonFinite
                                             : observer_health::kGyroSaturated;
       }
     }
     if ((health & observer_health::kImuNonFinite) != 0) {
-      accelOk_ = false;
-      gyroOk_ = false;
+      accelOk = false;
+      gyroOk = false;
     }
   }
+  accelOk_ = accelOk;
+  gyroOk_ = gyroOk;
   if (accelOk_ || gyroOk_) {
     stepsSinceImu_ = 0;
   } else if (stepsSinceImu_ < 0xFFFFU) {

@@ -85,7 +85,12 @@ class AttitudeObserver {
   /// d(psi)/dt, rad/s (gyro y less its bias).
   Real psiRateRadPerS() const { return psiRateRadPerS_; }
   /// The LQR state x = [phi, psi, phi_dot, psi_dot].
-  void state(Real x[4]) const;
+  void state(Real x[4]) const {
+    x[0] = phiRad_;
+    x[1] = psiRad_;
+    x[2] = phiRateRadPerS_;
+    x[3] = psiRateRadPerS_;
+  }
 
   /// Roll of B about the pipe axis (wheel 1's angle from left toward up), rad, -pi..pi.
   /// Calls atan2f: for telemetry and phase changes, not for the 200 Hz path.

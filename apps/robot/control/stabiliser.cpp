@@ -33,7 +33,7 @@ Stabiliser::Stabiliser() {
   setBatteryVoltage(12.0f);
 }
 
-void Stabiliser::setBatteryVoltage(float batteryV, bool stepAllowed) {
+void Stabiliser::updateBattery(float batteryV, bool stepAllowed) {
   if (stage_ == 0) {
     // Every call: integer compares only (order keys), against the clamp limits and the
     // hysteresis band around the voltage in use. A NaN reading is clamped to the lower limit.

@@ -39,7 +39,16 @@ class Stabiliser {
   /// where a step has time to spare: the new band, two Newton steps (the second publishes the
   /// duty scale), the phi gains, the psi gains; readings are not looked at meanwhile. A jump
   /// beyond kNewtonRangeV (and the first reading) is applied in its first stage (one division).
-  void setBatteryVoltage(float batteryV, bool stepAllowed = true);
+  void setBatteryVoltage(float batteryV, bool stepAllowed = true) {
+    // The common case inline: nothing staged and the reading inside the band (two compares).
+    if (stage_ == 0 && haveScale_) {
+      const auto key = orderKey(static_cast<Real>(batteryV));
+      if (key > bandLowKey_ && key < bandHighKey_) {
+        return;
+      }
+    }
+    updateBattery(batteryV, stepAllowed);
+  }
 
   /// x = [phi rad, psi rad, phi_dot rad/s, psi_dot rad/s] -> per-wheel duty corrections.
   void compute(const Real x[kLqrStateCount], Real dutyCorrection[kLqrInputCount]);
@@ -58,6 +67,7 @@ class Stabiliser {
   bool limited() const { return limited_; }
 
  private:
+  void updateBattery(float batteryV, bool stepAllowed);
   void updateDutyGains();
 
   Real gain_[kLqrInputCount][kLqrStateCount];      // N/rad, N s/rad
