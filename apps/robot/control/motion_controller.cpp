@@ -33,7 +33,13 @@ void MotionController::setTurnGeometry(float contactRadiusM, float turnRadiusM) 
 void MotionController::setPeriod(float periodS) {
   periodS_ = periodS;
   rampStepMps_ = config_.speedRampMps2 * periodS;
-  blendStep_ = periodS / config_.handoverS;
+  // The hand-over lasts handoverS in whole steps; its weight advances by 1/N per step as a
+  // 32-bit fraction (integer additions, no float).
+  const float handoverSteps = config_.handoverS / periodS + 0.5f;
+  blendSteps_ = handoverSteps < 1.0f     ? static_cast<uint8_t>(1)
+                : handoverSteps > 255.0f ? static_cast<uint8_t>(255)
+                                         : static_cast<uint8_t>(handoverSteps);
+  blendStepQ32_ = 0xFFFFFFFFUL / blendSteps_;
   inverseWheelRadiusPerM_ = 1.0f / config_.wheelRadiusM;
   for (uint8_t i = 0; i < 3; ++i) {
     pid_[i].configure(config_.pid, periodS);
@@ -148,12 +154,12 @@ void MotionController::stepStraight(ControlOutputs& out) {
     stabiliser_.computeDuty(x, correction);
     out.stabiliserActive = true;
   }
-  if (blending_) {
-    blend_ += blendStep_;
-    blending_ = lessF(blend_, static_cast<Real>(1.0f));
-    if (blending_) {
+  if (blendStepsLeft_ != 0) {
+    --blendStepsLeft_;
+    if (blendStepsLeft_ != 0) {
       // take c + (1 - take) h = h + take (c - h): one fixed-point multiply per wheel.
-      const Fraction take = toFraction(blend_);
+      blendQ32_ += blendStepQ32_;
+      const Fraction take = toFraction(blendQ32_);
       for (uint8_t i = 0; i < 3; ++i) {
         correction[i] = handoverDuty_[i] + scaledDuty(correction[i] - handoverDuty_[i], take);
       }
@@ -239,8 +245,8 @@ void MotionController::handOverToStraight() {
     handoverDuty_[i] = toDuty(lastDuty_[i] - mean);
     pid_[i].track(mean, common, measured, feedforward);
   }
-  blend_ = 0.0f;
-  blending_ = true;
+  blendQ32_ = 0;
+  blendStepsLeft_ = blendSteps_;
 }
 
 void MotionController::startTurn(const MotionCommand& command) {

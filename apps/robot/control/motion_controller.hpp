@@ -103,7 +103,8 @@ class MotionController {
 
   Real periodS_ = 0.0f;
   Real rampStepMps_ = 0.0f;
-  Real blendStep_ = 0.0f;
+  uint32_t blendStepQ32_ = 0;  // 2^32 / blendSteps_
+  uint8_t blendSteps_ = 1;     // hand-over steps, handoverS / period
   Real inverseWheelRadiusPerM_ = 0.0f;
   Real proportionalPerMps_ = 0.0f;  // kp / r_w
   Real integralStepPerMps_ = 0.0f;  // ki dt / r_w
@@ -120,8 +121,8 @@ class MotionController {
   Real attitudeInvalidS_ = 0.0f;
   Real feedforwardScale_ = 0.0f;     // duty per wheel rad/s of the feed-forward
   Real feedforwardDutyPerN_ = 0.0f;  // dutyPerN() the scale was computed for
-  Real blend_ = 1.0f;                // weight of the LQR correction, 0..1 after a hand-over
-  bool blending_ = false;
+  uint32_t blendQ32_ = 0;            // weight of the LQR correction in a hand-over, 2^-32
+  uint8_t blendStepsLeft_ = 0;       // steps until the hand-over is complete
   Duty handoverDuty_[3] = {0, 0, 0};
 
   Real turnAngleRad_ = 0.0f;

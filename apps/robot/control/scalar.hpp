@@ -20,7 +20,7 @@ inline Duty toDuty(Real x) { return x; }
 inline Real dutyToReal(Duty d) { return d; }
 inline float dutyToFloat(Duty d) { return static_cast<float>(d); }
 inline Duty halfDuty(Duty d) { return 0.5 * d; }
-inline Fraction toFraction(Real x) { return x; }
+inline Fraction toFraction(uint32_t q32) { return static_cast<double>(q32) / 4294967296.0; }
 inline Duty scaledDuty(Duty d, Fraction f) { return d * f; }
 
 #else
@@ -97,10 +97,10 @@ inline Real dutyToReal(Duty d) { return dutyToFloat(d); }
 /// d / 2, rounded toward -inf (an arithmetic shift).
 inline Duty halfDuty(Duty d) { return d >> 1; }
 
-/// x in [0, 1] as a Fraction (rounded to 1/65536; 1 gives 65535).
-inline Fraction toFraction(float x) {
-  const Duty q = toDuty(x) >> 10;  // Q16
-  return q >= 0xFFFF ? static_cast<Fraction>(0xFFFFU) : static_cast<Fraction>(q < 0 ? 0 : q);
+/// A weight q32 2^-32 (0..1) as a Fraction, rounded to 1/65536 (the top half of the word).
+inline Fraction toFraction(uint32_t q32) {
+  return q32 >= 0xFFFF8000UL ? static_cast<Fraction>(0xFFFFU)
+                             : static_cast<Fraction>((q32 + 0x8000UL) >> 16);
 }
 
 /// d f, the magnitude rounded down: two unsigned 16 x 16-bit multiplies (the AVR's MUL), no

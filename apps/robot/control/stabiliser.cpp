@@ -58,19 +58,18 @@ void Stabiliser::updateBattery(float batteryV, bool stepAllowed) {
     return;
   }
   // One stage per allowed call, so that no control step carries more than three float
-  // operations of it: the new scale and band, two Newton steps, the gains in duty in two halves.
+  // operations of it: the change, the new band, two Newton steps, the gains in duty in three.
   switch (stage_) {
     case 1: {
       const Real changeV = newBatteryV_ - batteryV_;
       batteryV_ = newBatteryV_;
       newForcePerDuty_ = kLqrDriveForcePerVoltNPerV * batteryV_;
-      bandLowKey_ = orderKey(batteryV_ - kVoltageHysteresisV);
-      bandHighKey_ = orderKey(batteryV_ + kVoltageHysteresisV);
       if (!haveScale_ || !absBelow(changeV, static_cast<Real>(kNewtonRangeV))) {
         // A jump (or the first reading): by division, at once.
         dutyPerN_ = 1.0f / newForcePerDuty_;
         haveScale_ = true;
         updateDutyGains();
+        setBand();
         stage_ = 0;
         break;
       }
@@ -81,14 +80,18 @@ void Stabiliser::updateBattery(float batteryV, bool stepAllowed) {
       break;
     }
     case 2:
-      newDutyPerN_ = newDutyPerN_ * (2.0f - newForcePerDuty_ * newDutyPerN_);
+      setBand();
       stage_ = 3;
       break;
     case 3:
-      dutyPerN_ = newDutyPerN_ * (2.0f - newForcePerDuty_ * newDutyPerN_);
+      newDutyPerN_ = newDutyPerN_ * (2.0f - newForcePerDuty_ * newDutyPerN_);
       stage_ = 4;
       break;
     case 4:
+      dutyPerN_ = newDutyPerN_ * (2.0f - newForcePerDuty_ * newDutyPerN_);
+      stage_ = 5;
+      break;
+    case 5:
       limitDuty_ = toDuty(kLqrCorrectionMaxN * dutyPerN_);
       if (!structured_) {
         updateDutyGains();
@@ -96,15 +99,23 @@ void Stabiliser::updateBattery(float batteryV, bool stepAllowed) {
         break;
       }
       dutyGain_[0][0] = gain_[0][0] * dutyPerN_;
+      stage_ = 6;
+      break;
+    case 6:
       dutyGain_[0][2] = gain_[0][2] * dutyPerN_;
-      stage_ = 5;
+      dutyGain_[1][1] = gain_[1][1] * dutyPerN_;
+      stage_ = 7;
       break;
     default:
-      dutyGain_[1][1] = gain_[1][1] * dutyPerN_;
       dutyGain_[1][3] = gain_[1][3] * dutyPerN_;
       stage_ = 0;
       break;
   }
+}
+
+void Stabiliser::setBand() {
+  bandLowKey_ = orderKey(batteryV_ - kVoltageHysteresisV);
+  bandHighKey_ = orderKey(batteryV_ + kVoltageHysteresisV);
 }
 
 void Stabiliser::updateDutyGains() {

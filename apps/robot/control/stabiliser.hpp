@@ -35,17 +35,21 @@ class Stabiliser {
 
   /// Battery terminal voltage, V (clamped to kMinBatteryV..kMaxBatteryV), looked at every
   /// call with integer compares only. A change beyond the hysteresis is latched at once and
-  /// applied in five stages, one per call with `stepAllowed`, so that the caller can put them
-  /// where a step has time to spare: the new band, two Newton steps (the second publishes the
-  /// duty scale), the phi gains, the psi gains; readings are not looked at meanwhile. A jump
-  /// beyond kNewtonRangeV (and the first reading) is applied in its first stage (one division).
+  /// applied in seven stages, one per call with `stepAllowed`, so that the caller can put them
+  /// where a step has time to spare: the change, the new band, two Newton steps (the second
+  /// publishes the duty scale), the gains in duty in three; readings are not looked at
+  /// meanwhile. A jump beyond kNewtonRangeV (and the first reading) is applied in the first
+  /// stage (one division).
   void setBatteryVoltage(float batteryV, bool stepAllowed = true) {
-    // The common case inline: nothing staged and the reading inside the band (two compares).
+    // The common cases inline: nothing staged and the reading inside the band (two compares),
+    // or a change staged that waits for an allowed call.
     if (stage_ == 0 && haveScale_) {
       const auto key = orderKey(static_cast<Real>(batteryV));
       if (key > bandLowKey_ && key < bandHighKey_) {
         return;
       }
+    } else if (stage_ != 0 && !stepAllowed) {
+      return;  // a change staged, but not in this step
     }
     updateBattery(batteryV, stepAllowed);
   }
@@ -69,6 +73,7 @@ class Stabiliser {
  private:
   void updateBattery(float batteryV, bool stepAllowed);
   void updateDutyGains();
+  void setBand();
 
   Real gain_[kLqrInputCount][kLqrStateCount];      // N/rad, N s/rad
   Real dutyGain_[kLqrInputCount][kLqrStateCount];  // gain_ * dutyPerN_
@@ -83,7 +88,7 @@ class Stabiliser {
   Real newForcePerDuty_ = 0.0f;                // kLqrDriveForcePerVoltNPerV * the new voltage
   decltype(orderKey(Real())) bandLowKey_ = 0;  // the hysteresis band around batteryV_
   decltype(orderKey(Real())) bandHighKey_ = 0;
-  uint8_t stage_ = 0;  // 0 idle; 1 band; 2, 3 Newton steps; 4, 5 gains in duty
+  uint8_t stage_ = 0;  // 0 idle; 1 change; 2 band; 3, 4 Newton steps; 5..7 gains in duty
   bool limited_ = false;
 };
 

@@ -72,13 +72,15 @@ TEST(StabiliserTest, BatteryVoltageIsClampedAndHysteretic) {
   EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
   s.setBatteryVoltage(11.9f, false);  // latched; the work waits for an allowed call
   EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
-  s.setBatteryVoltage(11.9f);  // the band, then Newton steps from the 12-V scale, one per call
-  s.setBatteryVoltage(11.9f);
-  EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
-  s.setBatteryVoltage(11.9f);
+  for (int call = 0; call < 3; ++call) {
+    s.setBatteryVoltage(11.9f);  // the change, the band, a Newton step from the 12-V scale ...
+    EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
+  }
+  s.setBatteryVoltage(11.9f);  // ... the second Newton step publishes the scale ...
   EXPECT_NEAR(s.dutyPerN(), 1.0f / (kLqrDriveForcePerVoltNPerV * 11.9f), 1e-5f * s.dutyPerN());
-  s.setBatteryVoltage(11.9f);  // ... then the gains in two calls
-  s.setBatteryVoltage(11.9f);
+  for (int call = 0; call < 3; ++call) {
+    s.setBatteryVoltage(11.9f);  // ... then the gains in three calls
+  }
   const float x[4] = {0.02f, 0.0f, 0.0f, 0.0f};
   float duty[3];
   s.compute(x, duty);
