@@ -33,36 +33,27 @@ Stabiliser::Stabiliser() {
   setBatteryVoltage(12.0f);
 }
 
-void Stabiliser::updateBattery(float batteryV, bool stepAllowed) {
-  if (stage_ == 0) {
-    // Every call: integer compares only (order keys), against the clamp limits and the
-    // hysteresis band around the voltage in use. A NaN reading is clamped to the lower limit.
-    const auto key = orderKey(batteryV);
-    float volts = batteryV;
-    if (!(key > orderKey(kMinBatteryV)) || nonFinite(batteryV)) {
-      volts = kMinBatteryV;
-    } else if (key > orderKey(kMaxBatteryV)) {
-      volts = kMaxBatteryV;
-    }
-    const auto voltsKey = orderKey(static_cast<Real>(volts));
-    if (haveScale_ && voltsKey > bandLowKey_ && voltsKey < bandHighKey_) {
-      return;
-    }
-    newBatteryV_ = volts;
-    stage_ = 1;
-    if (!haveScale_) {
-      stepAllowed = true;  // the first reading: at once
-    }
-  }
-  if (!stepAllowed) {
-    return;
-  }
-  // One stage per allowed call, so that no control step carries more than three float
-  // operations of it: the change, the new band, two Newton steps, the gains in duty in three.
+void Stabiliser::updateBattery() {
+  // One stage per allowed call, so that no control step carries more than two float
+  // operations of it: the change, the new band, two Newton steps in two stages each, the gains
+  // in duty in three.
   switch (stage_) {
     case 1: {
-      const Real changeV = newBatteryV_ - batteryV_;
-      batteryV_ = newBatteryV_;
+      // Integer compares on the order keys (a NaN reading is clamped to the lower limit).
+      const auto key = orderKey(newBatteryV_);
+      Real volts = newBatteryV_;
+      if (!(key > orderKey(static_cast<Real>(kMinBatteryV))) || nonFinite(newBatteryV_)) {
+        volts = kMinBatteryV;
+      } else if (key > orderKey(static_cast<Real>(kMaxBatteryV))) {
+        volts = kMaxBatteryV;
+      }
+      const auto voltsKey = orderKey(volts);
+      if (haveScale_ && voltsKey > bandLowKey_ && voltsKey < bandHighKey_) {
+        stage_ = 0;  // outside the band only before the clamp
+        break;
+      }
+      const Real changeV = volts - batteryV_;
+      batteryV_ = volts;
       newForcePerDuty_ = kLqrDriveForcePerVoltNPerV * batteryV_;
       if (!haveScale_ || !absBelow(changeV, static_cast<Real>(kNewtonRangeV))) {
         // A jump (or the first reading): by division, at once.
@@ -84,29 +75,34 @@ void Stabiliser::updateBattery(float batteryV, bool stepAllowed) {
       stage_ = 3;
       break;
     case 3:
-      newDutyPerN_ = newDutyPerN_ * (2.0f - newForcePerDuty_ * newDutyPerN_);
-      stage_ = 4;
+    case 5:
+      newtonFactor_ = 2.0f - newForcePerDuty_ * newDutyPerN_;
+      ++stage_;
       break;
     case 4:
-      dutyPerN_ = newDutyPerN_ * (2.0f - newForcePerDuty_ * newDutyPerN_);
+      newDutyPerN_ = newDutyPerN_ * newtonFactor_;
       stage_ = 5;
       break;
-    case 5:
+    case 6:
+      dutyPerN_ = newDutyPerN_ * newtonFactor_;
+      stage_ = 7;
+      break;
+    case 7:
       limitDuty_ = toDuty(kLqrCorrectionMaxN * dutyPerN_);
       if (!structured_) {
         updateDutyGains();
         stage_ = 0;
         break;
       }
-      dutyGain_[0][0] = gain_[0][0] * dutyPerN_;
-      stage_ = 6;
+      stage_ = 8;
       break;
-    case 6:
+    case 8:
+      dutyGain_[0][0] = gain_[0][0] * dutyPerN_;
       dutyGain_[0][2] = gain_[0][2] * dutyPerN_;
-      dutyGain_[1][1] = gain_[1][1] * dutyPerN_;
-      stage_ = 7;
+      stage_ = 9;
       break;
     default:
+      dutyGain_[1][1] = gain_[1][1] * dutyPerN_;
       dutyGain_[1][3] = gain_[1][3] * dutyPerN_;
       stage_ = 0;
       break;

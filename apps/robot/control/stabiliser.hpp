@@ -34,24 +34,31 @@ class Stabiliser {
   Stabiliser();
 
   /// Battery terminal voltage, V (clamped to kMinBatteryV..kMaxBatteryV), looked at every
-  /// call with integer compares only. A change beyond the hysteresis is latched at once and
-  /// applied in seven stages, one per call with `stepAllowed`, so that the caller can put them
-  /// where a step has time to spare: the change, the new band, two Newton steps (the second
-  /// publishes the duty scale), the gains in duty in three; readings are not looked at
-  /// meanwhile. A jump beyond kNewtonRangeV (and the first reading) is applied in the first
-  /// stage (one division).
+  /// call with two integer compares against the hysteresis band. A reading outside it is
+  /// latched and applied in nine stages, one per call with `stepAllowed`, so that the caller
+  /// can put them where a step has time to spare: the clamp and change, the new band, two
+  /// Newton steps in two stages each (the last publishes the duty scale), the limit, the gains
+  /// in duty in two; readings are not looked at meanwhile. A jump beyond kNewtonRangeV (and the
+  /// first reading) is applied in the first stage (one division).
   void setBatteryVoltage(float batteryV, bool stepAllowed = true) {
-    // The common cases inline: nothing staged and the reading inside the band (two compares),
-    // or a change staged that waits for an allowed call.
-    if (stage_ == 0 && haveScale_) {
-      const auto key = orderKey(static_cast<Real>(batteryV));
-      if (key > bandLowKey_ && key < bandHighKey_) {
-        return;
+    // The common cases inline: nothing staged and the reading inside the band (two compares);
+    // a reading outside latched; a change staged that waits for an allowed call.
+    if (stage_ == 0) {
+      if (haveScale_) {
+        const auto key = orderKey(static_cast<Real>(batteryV));
+        if (key > bandLowKey_ && key < bandHighKey_) {
+          return;
+        }
       }
-    } else if (stage_ != 0 && !stepAllowed) {
-      return;  // a change staged, but not in this step
+      newBatteryV_ = batteryV;
+      stage_ = 1;
+      if (!haveScale_) {
+        stepAllowed = true;  // the first reading: at once
+      }
     }
-    updateBattery(batteryV, stepAllowed);
+    if (stepAllowed) {
+      updateBattery();
+    }
   }
 
   /// x = [phi rad, psi rad, phi_dot rad/s, psi_dot rad/s] -> per-wheel duty corrections.
@@ -71,7 +78,7 @@ class Stabiliser {
   bool limited() const { return limited_; }
 
  private:
-  void updateBattery(float batteryV, bool stepAllowed);
+  void updateBattery();
   void updateDutyGains();
   void setBand();
 
@@ -88,7 +95,8 @@ class Stabiliser {
   Real newForcePerDuty_ = 0.0f;                // kLqrDriveForcePerVoltNPerV * the new voltage
   decltype(orderKey(Real())) bandLowKey_ = 0;  // the hysteresis band around batteryV_
   decltype(orderKey(Real())) bandHighKey_ = 0;
-  uint8_t stage_ = 0;  // 0 idle; 1 change; 2 band; 3, 4 Newton steps; 5..7 gains in duty
+  Real newtonFactor_ = 0.0f;  // 2 - a y of the Newton step under way
+  uint8_t stage_ = 0;         // 0 idle; 1 change; 2 band; 3..6 Newton steps; 7..9 limit and gains
   bool limited_ = false;
 };
 

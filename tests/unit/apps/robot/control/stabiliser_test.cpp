@@ -72,14 +72,14 @@ TEST(StabiliserTest, BatteryVoltageIsClampedAndHysteretic) {
   EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
   s.setBatteryVoltage(11.9f, false);  // latched; the work waits for an allowed call
   EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
-  for (int call = 0; call < 3; ++call) {
-    s.setBatteryVoltage(11.9f);  // the change, the band, a Newton step from the 12-V scale ...
+  for (int call = 0; call < 5; ++call) {
+    s.setBatteryVoltage(11.9f);  // the change, the band, Newton steps from the 12-V scale ...
     EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
   }
-  s.setBatteryVoltage(11.9f);  // ... the second Newton step publishes the scale ...
+  s.setBatteryVoltage(11.9f);  // ... the last one publishes the scale ...
   EXPECT_NEAR(s.dutyPerN(), 1.0f / (kLqrDriveForcePerVoltNPerV * 11.9f), 1e-5f * s.dutyPerN());
   for (int call = 0; call < 3; ++call) {
-    s.setBatteryVoltage(11.9f);  // ... then the gains in three calls
+    s.setBatteryVoltage(11.9f);  // ... then the limit and the gains in three calls
   }
   const float x[4] = {0.02f, 0.0f, 0.0f, 0.0f};
   float duty[3];
