@@ -32,7 +32,7 @@ void MotionController::setTurnGeometry(float contactRadiusM, float turnRadiusM) 
 
 void MotionController::setPeriod(float periodS) {
   periodS_ = periodS;
-  rampStepMps_ = config_.speedRampMps2 * periodS;
+  rampStep_ = toDutyStep(config_.speedRampMps2 * periodS);
   // The hand-over lasts handoverS in whole steps; its weight advances by 1/N per step as a
   // 32-bit fraction (integer additions, no float).
   const float handoverSteps = config_.handoverS / periodS + 0.5f;
@@ -117,7 +117,16 @@ void MotionController::stepActive(const ControlInputs& in, ControlOutputs& out) 
   } else if (phase_ == MotionPhase::HoldStill) {
     targetSpeedMps_ = 0.0f;
   }
-  rampSpeedMps_ += clampAbsF(targetSpeedMps_ - rampSpeedMps_, rampStepMps_);
+  // The ramp in Duty (Q5.26 m/s): integer additions and compares; the target is converted when
+  // it changes, the ramped speed back to Real for the products that use it.
+  if (bitsOf(targetSpeedMps_) != bitsOf(convertedTargetMps_)) {
+    convertedTargetMps_ = targetSpeedMps_;
+    targetQ_ = toDuty(targetSpeedMps_);
+  }
+  const Duty towards = targetQ_ - rampQ_;
+  const Duty step = nextIncrement(rampStep_, rampCarry_);
+  rampQ_ = towards > step ? rampQ_ + step : (towards < -step ? rampQ_ - step : targetQ_);
+  rampSpeedMps_ = dutyToReal(rampQ_);
 
   if (phase_ != MotionPhase::Turn) {
     stepStraight(out);
@@ -200,7 +209,8 @@ void MotionController::enter(MotionPhase phase, const ControlInputs& in) {
   }
   if (!wasActive) {
     // Start from the speed the wheels have now, with the duty the bridges had (0).
-    rampSpeedMps_ = observer_.speedMps();
+    rampQ_ = toDuty(observer_.speedMps());
+    rampSpeedMps_ = dutyToReal(rampQ_);
     for (uint8_t i = 0; i < 3; ++i) {
       lastDuty_[i] = 0.0f;
     }

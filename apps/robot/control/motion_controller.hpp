@@ -102,7 +102,8 @@ class MotionController {
   WheelPid pid_[3];
 
   Real periodS_ = 0.0f;
-  Real rampStepMps_ = 0.0f;
+  DutyStep rampStep_;          // speed ramp per step, m/s
+  uint16_t rampCarry_ = 0;     // its remainders summed
   uint32_t blendStepQ32_ = 0;  // 2^32 / blendSteps_
   uint8_t blendSteps_ = 1;     // hand-over steps, handoverS / period
   Real inverseWheelRadiusPerM_ = 0.0f;
@@ -116,7 +117,10 @@ class MotionController {
   ControlFault fault_ = ControlFault::None;
   bool turnComplete_ = false;
   Real targetSpeedMps_ = 0.0f;
-  Real rampSpeedMps_ = 0.0f;
+  Real rampSpeedMps_ = 0.0f;  // dutyToReal(rampQ_)
+  Duty rampQ_ = 0;            // the ramped set-point, m/s
+  Duty targetQ_ = 0;          // toDuty(convertedTargetMps_)
+  Real convertedTargetMps_ = 0.0f;
   Real lastDuty_[3] = {0.0f, 0.0f, 0.0f};
   Real attitudeInvalidS_ = 0.0f;
   Real feedforwardScale_ = 0.0f;     // duty per wheel rad/s of the feed-forward

@@ -21,6 +21,19 @@ inline Real dutyToReal(Duty d) { return d; }
 inline float dutyToFloat(Duty d) { return static_cast<float>(d); }
 inline Duty halfDuty(Duty d) { return 0.5 * d; }
 inline Fraction toFraction(uint32_t q32) { return static_cast<double>(q32) / 4294967296.0; }
+
+/// A per-step increment: the reference holds it whole.
+struct DutyStep {
+  Duty whole = 0.0;
+  uint16_t fraction = 0;
+};
+inline DutyStep toDutyStep(Real x) {
+  DutyStep step;
+  step.whole = x;
+  return step;
+}
+/// The next increment of `step`: always its whole value here.
+inline Duty nextIncrement(const DutyStep& step, uint16_t& /*carry*/) { return step.whole; }
 inline Duty scaledDuty(Duty d, Fraction f) { return d * f; }
 
 #else
@@ -101,6 +114,29 @@ inline Duty halfDuty(Duty d) { return d >> 1; }
 inline Fraction toFraction(uint32_t q32) {
   return q32 >= 0xFFFF8000UL ? static_cast<Fraction>(0xFFFFU)
                              : static_cast<Fraction>((q32 + 0x8000UL) >> 16);
+}
+
+/// A per-step increment in Duty with its remainder below the resolution in 1/65536 of it, so
+/// that a sum of many increments stays exact to 2^-42 (the speed ramp: 0.001 m/s is not a whole
+/// number of 2^-26).
+struct DutyStep {
+  Duty whole = 0;
+  uint16_t fraction = 0;
+};
+/// x >= 0 as a DutyStep (float arithmetic: for set-up, not the 200 Hz path).
+inline DutyStep toDutyStep(float x) {
+  DutyStep step;
+  const float scaled = x * 67108864.0f;  // exact: x 2^26
+  step.whole = static_cast<Duty>(scaled);
+  step.fraction =
+      static_cast<uint16_t>((scaled - static_cast<float>(step.whole)) * 65536.0f + 0.5f);
+  return step;
+}
+/// The next increment of `step`: its whole part, one more when the remainders carry over.
+inline Duty nextIncrement(const DutyStep& step, uint16_t& carry) {
+  const uint16_t before = carry;
+  carry = static_cast<uint16_t>(carry + step.fraction);
+  return carry < before ? step.whole + 1 : step.whole;
 }
 
 /// d f, the magnitude rounded down: two unsigned 16 x 16-bit multiplies (the AVR's MUL), no
