@@ -84,8 +84,8 @@ void AttitudeObserver::rotateReference(Real axisY, Real axisZ, Real angleRad) {
   psiRad_ = -pitchRad * cosRoll_;
 }
 
-void AttitudeObserver::checkSample(const float accelMps2[3], const float gyroRadPerS[3],
-                                   bool imuFresh) {
+inline void AttitudeObserver::checkSample(const float accelMps2[3], const float gyroRadPerS[3],
+                                          bool imuFresh) {
   // Integer compares; the finite test only runs on a value that already failed the range test
   // (|x| < limit is false for NaN and inf too).
   uint8_t health = 0;
@@ -216,7 +216,7 @@ void AttitudeObserver::step(const float accelMps2[3], const float gyroRadPerS[3]
   health_ = health;
 }
 
-void AttitudeObserver::checkSlip(const float wheelRadPerS[3]) {
+inline void AttitudeObserver::checkSlip(const float wheelRadPerS[3]) {
   // Wheel i turns at (v + R_c (omega_y sin(gamma_i) - omega_z cos(gamma_i))) / r_w: the
   // tilt-rate part is taken out with the gyro, so that only slip is left between the wheels.
   // Slip: one corrected wheel apart from the median of the three in kSlipConfirmSlots checks.
@@ -240,10 +240,12 @@ void AttitudeObserver::checkSlip(const float wheelRadPerS[3]) {
   } else if (slipSlots_ < 0xFFU) {
     ++slipSlots_;
   }
-  slipFreeSpeedMps_ = median * config_.wheelRadiusM;
+  if (slipSlots_ >= kSlipConfirmSlots) {
+    slipFreeSpeedMps_ = median * config_.wheelRadiusM;  // used only while a wheel slips
+  }
 }
 
-void AttitudeObserver::fuseAccel(Real accelXMps2) {
+inline void AttitudeObserver::fuseAccel(Real accelXMps2) {
   // f_x = a_x + g (phi sin(roll) - psi cos(roll)) to first order in the tilt; a_x from the
   // wheels. The innovation is also the disagreement of the IMU's and the wheels' axial
   // accelerations (over g): beyond the gate it is slip, not tilt, and is not fused.
