@@ -100,4 +100,35 @@ class Stabiliser {
   bool limited_ = false;
 };
 
+inline void Stabiliser::computeDuty(const Real x[kLqrStateCount],
+                                    Duty dutyCorrection[kLqrInputCount]) {
+  Duty u[kLqrInputCount];
+  if (structured_) {
+    // u1 = -a, u2 = a/2 - b, u3 = a/2 + b with a = K11 phi + K13 phi_dot, b = K22 psi + K24
+    // psi_dot (1-based indices as in docs/control-design.md).
+    const Duty a = toDuty(dutyGain_[0][0] * x[0] + dutyGain_[0][2] * x[2]);
+    const Duty b = toDuty(dutyGain_[1][1] * x[1] + dutyGain_[1][3] * x[3]);
+    const Duty half = halfDuty(a);
+    u[0] = -a;
+    u[1] = half - b;
+    u[2] = half + b;
+  } else {
+    for (uint8_t i = 0; i < kLqrInputCount; ++i) {
+      const Real* k = dutyGain_[i];
+      u[i] = toDuty(-(k[0] * x[0] + k[1] * x[1] + k[2] * x[2] + k[3] * x[3]));
+    }
+  }
+  bool limited = false;
+  for (uint8_t i = 0; i < kLqrInputCount; ++i) {
+    Duty d = u[i];
+    if (d > limitDuty_ || d < -limitDuty_) {
+      limited = true;
+      d = clampDuty(d, -limitDuty_, limitDuty_);
+    }
+    dutyCorrection_[i] = d;
+    dutyCorrection[i] = d;
+  }
+  limited_ = limited;
+}
+
 }  // namespace robot
