@@ -57,9 +57,11 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
   }
   observer_.step(in.accelMps2, in.gyroRadPerS, in.imuFresh, in.wheelRadPerS, periodS_);
   // A change of the battery's duty scale is worked off in the observer's lightest slot (50 Hz),
-  // one stage per such step; while Idle every step.
-  stabiliser_.setBatteryVoltage(in.batteryV,
-                                observer_.slotRun() == kBatterySlot || !active(phase_));
+  // one stage per such step, not during a hand-over (whose blend costs as much); while Idle
+  // every step.
+  stabiliser_.setBatteryVoltage(
+      in.batteryV,
+      !active(phase_) || (observer_.slotRun() == kBatterySlot && blendStepsLeft_ == 0));
 
   const MotionPhase commanded = in.command.phase;
   if (commanded != commandPhase_) {
@@ -104,7 +106,7 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
   return out;
 }
 
-void MotionController::stepActive(const ControlInputs& in, ControlOutputs& out) {
+inline void MotionController::stepActive(const ControlInputs& in, ControlOutputs& out) {
   if (phase_ == MotionPhase::TrackSpeed) {
     targetSpeedMps_ = clampAbsF(in.command.speedMps, config_.maxSpeedMps);
     if (turnComplete_) {
@@ -148,7 +150,7 @@ void MotionController::stepActive(const ControlInputs& in, ControlOutputs& out) 
   }
 }
 
-void MotionController::stepStraight(ControlOutputs& out) {
+inline void MotionController::stepStraight(ControlOutputs& out) {
   // Straight phases: every wheel's PID tracks the common speed against the observer's axial
   // speed (the mean of the wheels, the median when one slips). Integral action on each wheel's
   // own speed would hold the wheel-speed differential that a tilt motion needs at zero and
