@@ -18,7 +18,10 @@ volatile uint16_t pnControlStepWorstIndex = 0;  // which step was the worst
 // The parts, each timed once after the run on the last input (for docs/control.md).
 volatile uint16_t pnObserverStepCycles = 0;
 volatile uint16_t pnStabiliserCycles = 0;
-volatile uint16_t pnWheelPidCycles = 0;
+volatile uint16_t pnWheelPidCycles = 0;  // the general update() (the turn's path, float API)
+// The straight-phase forms: the LQR in Duty and one PID step on formed Duty terms.
+volatile uint16_t pnStabiliserDutyCycles = 0;
+volatile uint16_t pnWheelPidDutyCycles = 0;
 // A sum of the outputs, so the compiler cannot drop the work.
 volatile float pnControlBenchChecksum = 0.0f;
 
@@ -110,12 +113,19 @@ int main() {
     start = TCNT1;
     stabiliser.compute(x, duty);
     pnStabiliserCycles = static_cast<uint16_t>(TCNT1 - start);
+    robot::Duty dutyFixed[3];
+    start = TCNT1;
+    stabiliser.computeDuty(x, dutyFixed);
+    pnStabiliserDutyCycles = static_cast<uint16_t>(TCNT1 - start);
     robot::WheelPid pid;
     pid.update(10.0f, 9.0f, 0.1f);
     start = TCNT1;
     const float d = pid.update(10.0f, in.wheelRadPerS[0], duty[0]);
     pnWheelPidCycles = static_cast<uint16_t>(TCNT1 - start);
-    pnControlBenchChecksum = pnControlBenchChecksum + d;
+    start = TCNT1;
+    const robot::Duty dFixed = pid.updateDuty(dutyFixed[0], dutyFixed[1], 1);
+    pnWheelPidDutyCycles = static_cast<uint16_t>(TCNT1 - start);
+    pnControlBenchChecksum = pnControlBenchChecksum + d + robot::dutyToFloat(dFixed);
   }
   pnControlStepWorstCycles = worst;
   pnControlStepMedianCycles = median;
