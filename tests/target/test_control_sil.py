@@ -20,8 +20,9 @@ TABLE3 = [("table3-1", 0.10), ("table3-2", 0.20), ("table3-3", 0.30), ("table3-4
 
 
 # Beyond Table III (hil/scenarios/phase1-*.yaml): (scenario, Vd, settle bound s, final tilt
-# bound deg). Measured: settling 1.5..5.4 s (5.4 s: the dry 22-in pipe, whose top wheel carries
-# least; 4.6 s: the ramp to 1.0 m/s), bands <= 0.27 deg, final tilt <= 2.9 deg (the dry sag).
+# bound deg). Measured: settling 1.5..4.6 s (4.6 s: the dry 22-in pipe, whose top wheel carries
+# least, and the ramp to 1.0 m/s; 5.4 s before the fixed-point rework of docs/control.md "AVR
+# cost"), bands <= 0.23 deg, final tilt <= 2.9 deg (the dry sag).
 BEYOND = [
     ("phase1-fast", 1.0, 7.0, 3.0),
     ("phase1-tilt-psi25", 0.3, 3.0, 3.0),
@@ -82,7 +83,7 @@ def test_phase1_beyond_table3(tmp_path, scenario, speed_mps, settle_s, final_til
 
 
 # The turn phase through 14-in bends (hil/scenarios/turn-bend*.yaml). Measured: every turn
-# succeeded with a rotation error of -5.0 to -5.5 deg, in 2.8 s (45), 5.6 s (90), 8.4 s (135),
+# succeeded with a rotation error of -5.0 to -5.7 deg, in 2.8 s (45), 5.6 s (90), 8.4 s (135),
 # and the controller went back to phase 1 with no fault.
 @pytest.mark.parametrize("angle_deg,duration_s", [(45, 4.0), (90, 7.5), (135, 11.0)])
 def test_turn_through_a_bend_succeeds_and_returns_to_phase1(tmp_path, angle_deg, duration_s):

@@ -25,11 +25,12 @@ STEPS = 400  # 2 s at 200 Hz: the Idle -> TrackSpeed hand-over and the settling 
 # computed something different (a 16-bit int, a double, a branch taken differently).
 DUTY_TOLERANCE = 1e-3
 # The product arithmetic (float multiplies, Q5.26 fixed-point sums and integrators) against the
-# same sources in double, replaying the same inputs. Measured: 5.8e-6 (400 steps, largest in the
-# 0.2-s hand-over, whose blend weight is a 16-bit fraction) and 3.8e-6 (2000 steps); outside the
-# hand-over about 1e-6. The bound leaves a factor of three; a real loss of precision (a 16-bit
-# integrator, a truncating conversion) gives 1e-4 and more.
-REFERENCE_TOLERANCE = 2e-5
+# same sources in double, replaying the same inputs. Measured: 2.9e-6 (400 steps, largest in the
+# 0.2-s hand-over, whose blend weight is a 16-bit fraction) and 1.9e-6 (2000 steps); outside the
+# hand-over about 1e-6. The bound leaves a factor of 2.7 and still catches the ramp step rounded
+# to the resolution (9.5e-6, measured); a 16-bit integrator or a truncating conversion gives 1e-4
+# and more.
+REFERENCE_TOLERANCE = 8e-6
 # simavr passes 500-kbaud bytes at about 41 us each: a 59-byte frame per 2.6 ms (measured).
 SECONDS_PER_STEP = 0.0035
 
