@@ -9,6 +9,8 @@
 
 namespace robot {
 
+#if !defined(PIPENAV_CONTROL_DOUBLE_REFERENCE)
+
 /// |x| by clearing the sign bit (a NaN stays a NaN, so range tests on it still fail).
 inline float absF(float x) {
   union {
@@ -95,9 +97,9 @@ inline float halfOf(float x) {
   return v.value;
 }
 
-#if defined(PIPENAV_CONTROL_DOUBLE_REFERENCE)
+#else
 // The same functions in double for the host's double-precision reference build (Real = double,
-// apps/robot/control/scalar.hpp); the float ones above stay for float arguments.
+// apps/robot/control/scalar.hpp), and only those: a float argument is promoted exactly.
 inline double absF(double x) { return fabs(x); }
 inline uint64_t bitsOf(double x) {
   union {
@@ -127,14 +129,14 @@ inline double sinF(double x) { return sin(x); }
 inline double cosF(double x) { return cos(x); }
 #endif
 
-#if defined(__AVR__)
+#if !defined(PIPENAV_CONTROL_DOUBLE_REFERENCE) && defined(__AVR__)
 inline float sqrtF(float x) { return static_cast<float>(sqrt(static_cast<double>(x))); }
 inline float atan2F(float y, float x) {
   return static_cast<float>(atan2(static_cast<double>(y), static_cast<double>(x)));
 }
 inline float sinF(float x) { return static_cast<float>(sin(static_cast<double>(x))); }
 inline float cosF(float x) { return static_cast<float>(cos(static_cast<double>(x))); }
-#else
+#elif !defined(PIPENAV_CONTROL_DOUBLE_REFERENCE)
 inline float sqrtF(float x) { return sqrtf(x); }
 inline float atan2F(float y, float x) { return atan2f(y, x); }
 inline float sinF(float x) { return sinf(x); }

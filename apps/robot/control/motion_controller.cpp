@@ -135,7 +135,7 @@ inline void MotionController::stepActive(const ControlInputs& in, ControlOutputs
     return;
   }
   // In a fitting the PIDs own the differential: each wheel against its own speed.
-  Real setpoint[3];
+  float setpoint[3];
   stepTurn(setpoint);
   if (fault_ == ControlFault::None) {
     const Real feedforward = rampSpeedMps_ * feedforwardScale();
@@ -266,12 +266,12 @@ void MotionController::startTurn(const MotionCommand& command) {
   // The azimuth is measured from up toward the robot's right; up is at (90 deg - roll) from
   // y_B toward z_B, so the side the pipe turns to is at azimuth + 90 deg - roll in B, and the
   // pipe frame turns about (0, -sin side, cos side) (docs/world-model.md, "Turning").
-  const Real sinAzimuth = sinF(command.turnAzimuthRad);
-  const Real cosAzimuth = cosF(command.turnAzimuthRad);
-  const Real sinRoll = observer_.sinRoll();
-  const Real cosRoll = observer_.cosRoll();
-  const Real sinSide = cosAzimuth * cosRoll + sinAzimuth * sinRoll;
-  const Real cosSide = cosAzimuth * sinRoll - sinAzimuth * cosRoll;
+  const float sinAzimuth = sinF(command.turnAzimuthRad);
+  const float cosAzimuth = cosF(command.turnAzimuthRad);
+  const float sinRoll = observer_.sinRoll();
+  const float cosRoll = observer_.cosRoll();
+  const float sinSide = cosAzimuth * cosRoll + sinAzimuth * sinRoll;
+  const float cosSide = cosAzimuth * sinRoll - sinAzimuth * cosRoll;
   turnAxisY_ = -sinSide;
   turnAxisZ_ = cosSide;
   turnInverseRadiusPerM_ = 1.0f / config_.turnRadiusM;
@@ -280,7 +280,7 @@ void MotionController::startTurn(const MotionCommand& command) {
   turnPlannedRad_ = 0.0f;
   turnRateRadPerS_ = 0.0f;
   turnElapsedS_ = 0.0f;
-  Real speedMps = absF(command.speedMps);
+  float speedMps = absF(command.speedMps);
   if (speedMps < kMinTurnSpeedMps) {
     speedMps = config_.turnSpeedMps;
   }
@@ -288,29 +288,29 @@ void MotionController::startTurn(const MotionCommand& command) {
   turnTimeoutS_ = 2.0f * turnAngleRad_ * config_.turnRadiusM / speedMps + config_.turnTimeMarginS;
 }
 
-void MotionController::stepTurn(Real wheelSetpointRadPerS[3]) {
+void MotionController::stepTurn(float wheelSetpointRadPerS[3]) {
   turnElapsedS_ += periodS_;
   // Error check: the rotation about the turn axis, integrated from the gyro.
   turnRotationRad_ += periodS_ * (turnAxisY_ * observer_.psiRateRadPerS() +
                                   turnAxisZ_ * observer_.phiRateRadPerS());
   // Trajectory: the pipe's centreline turns by 1/R per metre travelled.
-  const Real travelledM = absF(observer_.distanceM() - turnStartDistanceM_);
-  Real planned = travelledM * turnInverseRadiusPerM_;
-  Real plannedRate = absF(rampSpeedMps_) * turnInverseRadiusPerM_;
+  const float travelledM = absF(observer_.distanceM() - turnStartDistanceM_);
+  float planned = travelledM * turnInverseRadiusPerM_;
+  float plannedRate = absF(rampSpeedMps_) * turnInverseRadiusPerM_;
   if (planned >= turnAngleRad_) {
     planned = turnAngleRad_;
     plannedRate = 0.0f;
   }
   turnPlannedRad_ = planned;
   // The feed-forward rate is slewed so that the wheel differential builds up smoothly.
-  const Real slewRadPerS = config_.turnRateSlewRadPerS2 * periodS_;
+  const float slewRadPerS = config_.turnRateSlewRadPerS2 * periodS_;
   turnRateRadPerS_ += clampF(plannedRate - turnRateRadPerS_, -slewRadPerS, slewRadPerS);
-  const Real rateCommand =
+  const float rateCommand =
       turnRateRadPerS_ + config_.turnRotationGainPerS * (planned - turnRotationRad_);
   // Wheel i's contact speed is v + R_c (omega_y sin(gamma_i) - omega_z cos(gamma_i)).
-  const Real rcY = contactRadiusM_ * turnAxisY_ * rateCommand;
-  const Real rcZ = contactRadiusM_ * turnAxisZ_ * rateCommand;
-  const Real v = rampSpeedMps_;
+  const float rcY = contactRadiusM_ * turnAxisY_ * rateCommand;
+  const float rcZ = contactRadiusM_ * turnAxisZ_ * rateCommand;
+  const float v = rampSpeedMps_;
   wheelSetpointRadPerS[0] = (v - rcZ) * inverseWheelRadiusPerM_;
   wheelSetpointRadPerS[1] = (v + kSqrt3Over2 * rcY + 0.5f * rcZ) * inverseWheelRadiusPerM_;
   wheelSetpointRadPerS[2] = (v - kSqrt3Over2 * rcY + 0.5f * rcZ) * inverseWheelRadiusPerM_;

@@ -92,7 +92,7 @@ class MotionController {
   void handOverToStraight();
   Real feedforwardScale();
   void startTurn(const MotionCommand& command);
-  void stepTurn(Real wheelSetpointRadPerS[3]);
+  void stepTurn(float wheelSetpointRadPerS[3]);
   void stepActive(const ControlInputs& in, ControlOutputs& out);
   void stepStraight(ControlOutputs& out);
 
