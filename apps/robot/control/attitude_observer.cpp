@@ -176,9 +176,10 @@ void AttitudeObserver::step(const float accelMps2[3], const float gyroRadPerS[3]
       checkSlip(wheelRadPerS);
       break;
     case 2: {
-      phiRad_ += pitchCorrectionRad_ * sinRoll_;
-      psiRad_ -= pitchCorrectionRad_ * cosRoll_;
-      pitchCorrectionRad_ = 0.0f;
+      phiRad_ += pitchCorrectionPhiRad_;
+      psiRad_ -= pitchCorrectionPsiRad_;
+      pitchCorrectionPhiRad_ = 0.0f;
+      pitchCorrectionPsiRad_ = 0.0f;
       // The unobservable component (about the vertical): gyro only, leaking toward zero
       // because the arm springs centre the mean tilt (no steady moment acts about the vertical
       // in a straight pipe).
@@ -254,15 +255,22 @@ inline void AttitudeObserver::fuseAccel(Real accelXMps2) {
   if (!pitchKnown_ || gateClosedSteps_ >= kGateResetSlots) {
     // The first fused sample sets the observable component outright (start-up); a gate shut
     // for 2 s means the estimate itself is off.
-    pitchCorrectionRad_ = innovation;
+    setPitchCorrection(innovation);
     pitchKnown_ = true;
     gateClosedSteps_ = 0;
   } else if (absBelow(innovation, pitchGateRad_)) {
-    pitchCorrectionRad_ = pitchGain_ * innovation;
+    setPitchCorrection(pitchGain_ * innovation);
     gateClosedSteps_ = 0;
   } else {
     ++gateClosedSteps_;
   }
+}
+
+void AttitudeObserver::setPitchCorrection(Real pitchRad) {
+  // Along the pitch direction (sin roll, -cos roll), applied in slot 2 with the same roll (the
+  // roll changes in slot 3 only): the products here, in the lighter slot 0.
+  pitchCorrectionPhiRad_ = pitchRad * sinRoll_;
+  pitchCorrectionPsiRad_ = pitchRad * cosRoll_;
 }
 
 void AttitudeObserver::stepRoll(Real accelY, Real accelZ) {

@@ -132,6 +132,7 @@ class AttitudeObserver {
   void fuseAccel(Real accelXMps2);
   void checkSlip(const float wheelRadPerS[3]);
   void stepRoll(Real accelY, Real accelZ);
+  void setPitchCorrection(Real pitchRad);
 
   ObserverConfig config_;
   Real periodS_ = 0.0f;
@@ -155,7 +156,8 @@ class AttitudeObserver {
   Real phiRad_ = 0.0f;
   Real psiRad_ = 0.0f;
   Real pipePitchRad_ = 0.0f;
-  Real pitchCorrectionRad_ = 0.0f;  // computed in slot 0, applied in slot 1
+  Real pitchCorrectionPhiRad_ = 0.0f;  // computed in slot 0, applied in slot 2: pitch sin roll
+  Real pitchCorrectionPsiRad_ = 0.0f;  // and pitch cos roll
   Real phiRateRadPerS_ = 0.0f;
   Real psiRateRadPerS_ = 0.0f;
   Real gyroYRadPerS_ = 0.0f;  // last good raw rates
