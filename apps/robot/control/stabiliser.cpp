@@ -35,8 +35,8 @@ Stabiliser::Stabiliser() {
 
 void Stabiliser::updateBattery() {
   // One stage per allowed call, so that no control step carries more than two float
-  // operations of it: the change, the new band, two Newton steps in two stages each, the gains
-  // in duty in three.
+  // operations of it: the clamp and the change, the new force per duty, the new band, two
+  // Newton steps in two stages each, the limit, the gains in duty in two.
   switch (stage_) {
     case 1: {
       // Integer compares on the order keys (a NaN reading is clamped to the lower limit).
@@ -54,9 +54,9 @@ void Stabiliser::updateBattery() {
       }
       const Real changeV = volts - batteryV_;
       batteryV_ = volts;
-      newForcePerDuty_ = kLqrDriveForcePerVoltNPerV * batteryV_;
       if (!haveScale_ || !absBelow(changeV, static_cast<Real>(kNewtonRangeV))) {
         // A jump (or the first reading): by division, at once.
+        newForcePerDuty_ = kLqrDriveForcePerVoltNPerV * batteryV_;
         dutyPerN_ = 1.0f / newForcePerDuty_;
         haveScale_ = true;
         updateDutyGains();
@@ -71,35 +71,39 @@ void Stabiliser::updateBattery() {
       break;
     }
     case 2:
-      setBand();
+      newForcePerDuty_ = kLqrDriveForcePerVoltNPerV * batteryV_;
       stage_ = 3;
       break;
     case 3:
-    case 5:
+      setBand();
+      stage_ = 4;
+      break;
+    case 4:
+    case 6:
       newtonFactor_ = 2.0f - newForcePerDuty_ * newDutyPerN_;
       ++stage_;
       break;
-    case 4:
+    case 5:
       newDutyPerN_ = newDutyPerN_ * newtonFactor_;
-      stage_ = 5;
-      break;
-    case 6:
-      dutyPerN_ = newDutyPerN_ * newtonFactor_;
-      stage_ = 7;
+      stage_ = 6;
       break;
     case 7:
+      dutyPerN_ = newDutyPerN_ * newtonFactor_;
+      stage_ = 8;
+      break;
+    case 8:
       limitDuty_ = toDuty(kLqrCorrectionMaxN * dutyPerN_);
       if (!structured_) {
         updateDutyGains();
         stage_ = 0;
         break;
       }
-      stage_ = 8;
+      stage_ = 9;
       break;
-    case 8:
+    case 9:
       dutyGain_[0][0] = gain_[0][0] * dutyPerN_;
       dutyGain_[0][2] = gain_[0][2] * dutyPerN_;
-      stage_ = 9;
+      stage_ = 10;
       break;
     default:
       dutyGain_[1][1] = gain_[1][1] * dutyPerN_;

@@ -35,11 +35,11 @@ class Stabiliser {
 
   /// Battery terminal voltage, V (clamped to kMinBatteryV..kMaxBatteryV), looked at every
   /// call with two integer compares against the hysteresis band. A reading outside it is
-  /// latched and applied in nine stages, one per call with `stepAllowed`, so that the caller
-  /// can put them where a step has time to spare: the clamp and change, the new band, two
-  /// Newton steps in two stages each (the last publishes the duty scale), the limit, the gains
-  /// in duty in two; readings are not looked at meanwhile. A jump beyond kNewtonRangeV (and the
-  /// first reading) is applied in the first stage (one division).
+  /// latched and applied in ten stages, one per call with `stepAllowed`, so that the caller can
+  /// put them where a step has time to spare: the clamp and the change, the new force per duty,
+  /// the new band, two Newton steps in two stages each (the last publishes the duty scale), the
+  /// limit, the gains in duty in two; readings are not looked at meanwhile. A jump beyond
+  /// kNewtonRangeV (and the first reading) is applied in the first stage (one division).
   void setBatteryVoltage(float batteryV, bool stepAllowed = true) {
     // The common cases inline: nothing staged and the reading inside the band (two compares);
     // a reading outside latched; a change staged that waits for an allowed call.
@@ -96,7 +96,7 @@ class Stabiliser {
   decltype(orderKey(Real())) bandLowKey_ = 0;  // the hysteresis band around batteryV_
   decltype(orderKey(Real())) bandHighKey_ = 0;
   Real newtonFactor_ = 0.0f;  // 2 - a y of the Newton step under way
-  uint8_t stage_ = 0;         // 0 idle; 1 change; 2 band; 3..6 Newton steps; 7..9 limit and gains
+  uint8_t stage_ = 0;         // 0 idle; 1 change; 2 force; 3 band; 4..7 Newton; 8..10 limit, gains
   bool limited_ = false;
 };
 

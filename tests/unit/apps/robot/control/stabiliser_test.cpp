@@ -72,8 +72,8 @@ TEST(StabiliserTest, BatteryVoltageIsClampedAndHysteretic) {
   EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
   s.setBatteryVoltage(11.9f, false);  // latched; the work waits for an allowed call
   EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
-  for (int call = 0; call < 5; ++call) {
-    s.setBatteryVoltage(11.9f);  // the change, the band, Newton steps from the 12-V scale ...
+  for (int call = 0; call < 6; ++call) {
+    s.setBatteryVoltage(11.9f);  // the change, the force, the band, Newton steps from 12 V ...
     EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
   }
   s.setBatteryVoltage(11.9f);  // ... the last one publishes the scale ...
