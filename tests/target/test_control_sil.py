@@ -20,9 +20,9 @@ TABLE3 = [("table3-1", 0.10), ("table3-2", 0.20), ("table3-3", 0.30), ("table3-4
 
 
 # Beyond Table III (hil/scenarios/phase1-*.yaml): (scenario, Vd, settle bound s, final tilt
-# bound deg). Measured: settling 1.5..4.6 s (4.6 s: the dry 22-in pipe, whose top wheel carries
-# least, and the ramp to 1.0 m/s; 5.4 s before the fixed-point rework of docs/control.md "AVR
-# cost"), bands <= 0.23 deg, final tilt <= 2.9 deg (the dry sag).
+# bound deg). Measured: settling 1.5..4.6 s (4.6 s: the ramp to 1.0 m/s; 4.4 s: the dry 22-in
+# pipe, whose top wheel carries least, 5.4 s before the fixed-point rework of docs/control.md "AVR
+# cost"), bands <= 0.20 deg, final tilt <= 3.0 deg (the dry sag).
 BEYOND = [
     ("phase1-fast", 1.0, 7.0, 3.0),
     ("phase1-tilt-psi25", 0.3, 3.0, 3.0),
@@ -54,7 +54,7 @@ def test_table3_iteration_tracks_speed_and_holds_attitude(tmp_path, scenario, sp
     report, console = run_control(tmp_path, scenario)
     control = report["control"]
     assert control["speed_setpoint_mps"] == pytest.approx(speed_mps)
-    # Measured: RMS <= 0.0006 m/s, settling 0.5..1.7 s, bands <= 0.29 deg.
+    # Measured: RMS <= 0.0006 m/s, settling 0.5..1.7 s, bands <= 0.31 deg.
     assert control["speed_rms_error_mps"] < 0.003
     assert control["speed_settle_s"] is not None and control["speed_settle_s"] < 3.0
     assert control["phi_band_deg"] < 1.0, "steady-state half-band within the +-1 deg aim"
