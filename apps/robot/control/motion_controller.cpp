@@ -11,6 +11,7 @@ namespace {
 
 constexpr float kSqrt3Over2 = 0.866025404f;
 constexpr float kMinTurnSpeedMps = 0.02f;
+constexpr uint8_t kBatterySlot = 0;  // AttitudeObserver::slotRun() with the least work
 
 bool active(MotionPhase phase) { return phase != MotionPhase::Idle; }
 
@@ -31,8 +32,14 @@ void MotionController::setTurnGeometry(float contactRadiusM, float turnRadiusM) 
 
 void MotionController::setPeriod(float periodS) {
   periodS_ = periodS;
-  rampStepMps_ = config_.speedRampMps2 * periodS;
-  blendStep_ = periodS / config_.handoverS;
+  rampStep_ = toDutyStep(config_.speedRampMps2 * periodS);
+  // The hand-over lasts handoverS in whole steps; its weight advances by 1/N per step as a
+  // 32-bit fraction (integer additions, no float).
+  const float handoverSteps = config_.handoverS / periodS + 0.5f;
+  blendSteps_ = handoverSteps < 1.0f     ? static_cast<uint8_t>(1)
+                : handoverSteps > 255.0f ? static_cast<uint8_t>(255)
+                                         : static_cast<uint8_t>(handoverSteps);
+  blendStepQ32_ = 0xFFFFFFFFUL / blendSteps_;
   inverseWheelRadiusPerM_ = 1.0f / config_.wheelRadiusM;
   for (uint8_t i = 0; i < 3; ++i) {
     pid_[i].configure(config_.pid, periodS);
@@ -41,7 +48,7 @@ void MotionController::setPeriod(float periodS) {
   integralStepPerMps_ = config_.pid.kiDutyPerRad * periodS * inverseWheelRadiusPerM_;
   feedforwardPerMpsN_ =
       config_.feedforwardVPerRadPerS * kLqrDriveForcePerVoltNPerV * inverseWheelRadiusPerM_;
-  feedforwardDutyPerNBits_ = 0;
+  feedforwardDutyPerN_ = 0.0f;
 }
 
 ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
@@ -49,7 +56,12 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
     setPeriod(dtS);
   }
   observer_.step(in.accelMps2, in.gyroRadPerS, in.imuFresh, in.wheelRadPerS, periodS_);
-  stabiliser_.setBatteryVoltage(in.batteryV);
+  // A change of the battery's duty scale is worked off in the observer's lightest slot (50 Hz),
+  // one stage per such step, not during a hand-over (whose blend costs as much); while Idle
+  // every step.
+  stabiliser_.setBatteryVoltage(
+      in.batteryV,
+      !active(phase_) || (observer_.slotRun() == kBatterySlot && blendStepsLeft_ == 0));
 
   const MotionPhase commanded = in.command.phase;
   if (commanded != commandPhase_) {
@@ -73,51 +85,11 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
   if (phase_ == MotionPhase::Turn && attitudeInvalidS_ > config_.imuLossFaultS) {
     fault_ = ControlFault::ImuLost;
   }
+  if (fault_ == ControlFault::None && phase_ != MotionPhase::Idle) {
+    stepActive(in, out);
+  }
   if (fault_ != ControlFault::None || phase_ == MotionPhase::Idle) {
-    phase_ = MotionPhase::Idle;
-    for (uint8_t i = 0; i < 3; ++i) {
-      out.duty[i] = 0.0f;
-      lastDuty_[i] = 0.0f;
-    }
-    out.armBridges = false;
-    out.phase = MotionPhase::Idle;
-    out.fault = fault_;
-    return out;
-  }
-
-  if (phase_ == MotionPhase::TrackSpeed) {
-    targetSpeedMps_ = clampF(in.command.speedMps, -config_.maxSpeedMps, config_.maxSpeedMps);
-    if (turnComplete_) {
-      // After a turn the command still says Turn: carry on at the turn's speed.
-      targetSpeedMps_ = orderKey(rampSpeedMps_) > 0 ? config_.turnSpeedMps : -config_.turnSpeedMps;
-      if (!absBelow(in.command.speedMps, kMinTurnSpeedMps)) {
-        targetSpeedMps_ = in.command.speedMps;
-      }
-    }
-  } else if (phase_ == MotionPhase::HoldStill) {
-    targetSpeedMps_ = 0.0f;
-  }
-  rampSpeedMps_ += clampF(targetSpeedMps_ - rampSpeedMps_, -rampStepMps_, rampStepMps_);
-
-  if (phase_ == MotionPhase::Turn) {
-    // In a fitting the PIDs own the differential: each wheel against its own speed.
-    float setpoint[3];
-    stepTurn(setpoint);
-    if (fault_ == ControlFault::None) {
-      const float feedforward = rampSpeedMps_ * feedforwardScale();
-      for (uint8_t i = 0; i < 3; ++i) {
-        const float duty = pid_[i].update(setpoint[i], in.wheelRadPerS[i], feedforward);
-        out.duty[i] = duty;
-        lastDuty_[i] = duty;
-      }
-      if (phase_ == MotionPhase::TrackSpeed) {
-        handOverToStraight();
-      }
-    }
-  } else {
-    stepStraight(out);
-  }
-  if (fault_ != ControlFault::None) {
+    // Idle, a latched fault, or one raised in this step: duty 0, bridges off.
     phase_ = MotionPhase::Idle;
     for (uint8_t i = 0; i < 3; ++i) {
       out.duty[i] = 0.0f;
@@ -134,50 +106,99 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
   return out;
 }
 
-void MotionController::stepStraight(ControlOutputs& out) {
+inline void MotionController::stepActive(const ControlInputs& in, ControlOutputs& out) {
+  if (phase_ == MotionPhase::TrackSpeed) {
+    targetSpeedMps_ = clampAbsF(in.command.speedMps, config_.maxSpeedMps);
+    if (turnComplete_) {
+      // After a turn the command still says Turn: carry on at the turn's speed.
+      targetSpeedMps_ = orderKey(rampSpeedMps_) > 0 ? config_.turnSpeedMps : -config_.turnSpeedMps;
+      if (!absBelow(in.command.speedMps, kMinTurnSpeedMps)) {
+        targetSpeedMps_ = in.command.speedMps;
+      }
+    }
+  } else if (phase_ == MotionPhase::HoldStill) {
+    targetSpeedMps_ = 0.0f;
+  }
+  // The ramp in Duty (Q5.26 m/s): integer additions and compares; the target is converted when
+  // it changes, the ramped speed back to Real for the products that use it.
+  if (bitsOf(targetSpeedMps_) != bitsOf(convertedTargetMps_)) {
+    convertedTargetMps_ = targetSpeedMps_;
+    targetQ_ = toDuty(targetSpeedMps_);
+  }
+  const Duty towards = targetQ_ - rampQ_;
+  const Duty step = nextIncrement(rampStep_, rampCarry_);
+  rampQ_ = towards > step ? rampQ_ + step : (towards < -step ? rampQ_ - step : targetQ_);
+  rampSpeedMps_ = dutyToReal(rampQ_);
+
+  if (phase_ != MotionPhase::Turn) {
+    stepStraight(out);
+    return;
+  }
+  // In a fitting the PIDs own the differential: each wheel against its own speed.
+  float setpoint[3];
+  stepTurn(setpoint);
+  if (fault_ == ControlFault::None) {
+    const Real feedforward = rampSpeedMps_ * feedforwardScale();
+    for (uint8_t i = 0; i < 3; ++i) {
+      const Real duty = pid_[i].update(setpoint[i], in.wheelRadPerS[i], feedforward);
+      out.duty[i] = static_cast<float>(duty);
+      lastDuty_[i] = duty;
+    }
+    if (phase_ == MotionPhase::TrackSpeed) {
+      handOverToStraight();
+    }
+  }
+}
+
+inline void MotionController::stepStraight(ControlOutputs& out) {
   // Straight phases: every wheel's PID tracks the common speed against the observer's axial
   // speed (the mean of the wheels, the median when one slips). Integral action on each wheel's
   // own speed would hold the wheel-speed differential that a tilt motion needs at zero and
   // freeze the tilt against the LQR; compensating it with the gyro would turn the gyro bias
   // into a steady tilt drift. The differential belongs to the LQR alone.
-  float correction[3] = {0.0f, 0.0f, 0.0f};
+  // The sums, limits and integrators are in Duty (fixed point): integer additions and compares
+  // instead of float calls on the AVR; the multiplies stay in Real (docs/control.md, "AVR cost").
+  Duty correction[3] = {0, 0, 0};
   if (observer_.attitudeValid()) {
-    float x[kLqrStateCount];
+    Real x[kLqrStateCount];
     observer_.state(x);
-    stabiliser_.compute(x, correction);
+    stabiliser_.computeDuty(x, correction);
     out.stabiliserActive = true;
   }
-  if (blending_) {
-    blend_ += blendStep_;
-    blending_ = lessF(blend_, 1.0f);
-    const float take = blending_ ? blend_ : 1.0f;
-    const float keep = 1.0f - take;
-    for (uint8_t i = 0; i < 3; ++i) {
-      correction[i] = take * correction[i] + keep * handoverDuty_[i];
+  if (blendStepsLeft_ != 0) {
+    --blendStepsLeft_;
+    if (blendStepsLeft_ != 0) {
+      // take c + (1 - take) h = h + take (c - h): one fixed-point multiply per wheel.
+      blendQ32_ += blendStepQ32_;
+      const Fraction take = toFraction(blendQ32_);
+      for (uint8_t i = 0; i < 3; ++i) {
+        correction[i] = handoverDuty_[i] + scaledDuty(correction[i] - handoverDuty_[i], take);
+      }
     }
   }
   // Feed-forward of the common speed along the no-load speed line at the measured battery
   // voltage. The differential is not fed forward: that would cancel the back-EMF damping the
   // LQR was designed with. The three PIDs see the same error: its terms are formed once, in
   // m/s with 1/r_w folded into the gains.
-  const float speedErrorMps = rampSpeedMps_ - observer_.speedMps();
-  const float feedforward = rampSpeedMps_ * feedforwardScale();
+  const Real speedErrorMps = rampSpeedMps_ - observer_.speedMps();
+  const Real feedforward = rampSpeedMps_ * feedforwardScale();
   if (!pid_[0].hasDerivative()) {
-    const float proportional = proportionalPerMps_ * speedErrorMps;
-    const float integralStep = integralStepPerMps_ * speedErrorMps;
-    const float base = feedforward + proportional;
+    const Duty base = toDuty(feedforward + proportionalPerMps_ * speedErrorMps);
+    const Duty integralStep = toDuty(integralStepPerMps_ * speedErrorMps);
+    const int8_t errorSign = signOf(speedErrorMps);
     for (uint8_t i = 0; i < 3; ++i) {
-      const float duty = pid_[i].updateBase(base + correction[i], integralStep, speedErrorMps);
-      out.duty[i] = duty;
+      const Real duty =
+          dutyToReal(pid_[i].updateDuty(base + correction[i], integralStep, errorSign));
+      out.duty[i] = static_cast<float>(duty);
       lastDuty_[i] = duty;
     }
     return;
   }
-  const float setpoint = rampSpeedMps_ * inverseWheelRadiusPerM_;
-  const float measured = observer_.speedMps() * inverseWheelRadiusPerM_;
+  const Real setpoint = rampSpeedMps_ * inverseWheelRadiusPerM_;
+  const Real measured = observer_.speedMps() * inverseWheelRadiusPerM_;
   for (uint8_t i = 0; i < 3; ++i) {
-    const float duty = pid_[i].update(setpoint, measured, feedforward + correction[i]);
-    out.duty[i] = duty;
+    const Real duty = pid_[i].update(setpoint, measured, feedforward + dutyToReal(correction[i]));
+    out.duty[i] = static_cast<float>(duty);
     lastDuty_[i] = duty;
   }
 }
@@ -190,7 +211,8 @@ void MotionController::enter(MotionPhase phase, const ControlInputs& in) {
   }
   if (!wasActive) {
     // Start from the speed the wheels have now, with the duty the bridges had (0).
-    rampSpeedMps_ = observer_.speedMps();
+    rampQ_ = toDuty(observer_.speedMps());
+    rampSpeedMps_ = dutyToReal(rampQ_);
     for (uint8_t i = 0; i < 3; ++i) {
       lastDuty_[i] = 0.0f;
     }
@@ -201,8 +223,8 @@ void MotionController::enter(MotionPhase phase, const ControlInputs& in) {
   if (phase == MotionPhase::Turn) {
     startTurn(in.command);
     // The turn's PIDs own the differential speeds: each takes over its wheel's duty as it is.
-    const float common = rampSpeedMps_ * inverseWheelRadiusPerM_;
-    const float feedforward = rampSpeedMps_ * feedforwardScale();
+    const Real common = rampSpeedMps_ * inverseWheelRadiusPerM_;
+    const Real feedforward = rampSpeedMps_ * feedforwardScale();
     for (uint8_t i = 0; i < 3; ++i) {
       pid_[i].track(lastDuty_[i], common, in.wheelRadPerS[i], feedforward);
     }
@@ -211,13 +233,13 @@ void MotionController::enter(MotionPhase phase, const ControlInputs& in) {
   }
 }
 
-float MotionController::feedforwardScale() {
+Real MotionController::feedforwardScale() {
   // Duty per m/s of common speed: dutyPerN * kLqrDriveForcePerVoltNPerV is 1 / V_battery.
   // Recomputed when that changes.
-  const uint32_t bits = bitsOf(stabiliser_.dutyPerN());
-  if (bits != feedforwardDutyPerNBits_) {
-    feedforwardDutyPerNBits_ = bits;
-    feedforwardScale_ = feedforwardPerMpsN_ * stabiliser_.dutyPerN();
+  const Real dutyPerN = stabiliser_.dutyPerN();
+  if (bitsOf(dutyPerN) != bitsOf(feedforwardDutyPerN_)) {
+    feedforwardDutyPerN_ = dutyPerN;
+    feedforwardScale_ = feedforwardPerMpsN_ * dutyPerN;
   }
   return feedforwardScale_;
 }
@@ -227,16 +249,16 @@ void MotionController::handOverToStraight() {
   // so the differential part of the present duty is handed to a term that fades out while the
   // LQR correction fades in: no step in any duty, and no differential left in the integrators
   // to fight the LQR.
-  const float mean = (lastDuty_[0] + lastDuty_[1] + lastDuty_[2]) * (1.0f / 3.0f);
-  const float common = rampSpeedMps_ * inverseWheelRadiusPerM_;
-  const float feedforward = rampSpeedMps_ * feedforwardScale();
-  const float measured = observer_.speedMps() * inverseWheelRadiusPerM_;
+  const Real mean = (lastDuty_[0] + lastDuty_[1] + lastDuty_[2]) * (1.0f / 3.0f);
+  const Real common = rampSpeedMps_ * inverseWheelRadiusPerM_;
+  const Real feedforward = rampSpeedMps_ * feedforwardScale();
+  const Real measured = observer_.speedMps() * inverseWheelRadiusPerM_;
   for (uint8_t i = 0; i < 3; ++i) {
-    handoverDuty_[i] = lastDuty_[i] - mean;
+    handoverDuty_[i] = toDuty(lastDuty_[i] - mean);
     pid_[i].track(mean, common, measured, feedforward);
   }
-  blend_ = 0.0f;
-  blending_ = true;
+  blendQ32_ = 0;
+  blendStepsLeft_ = blendSteps_;
 }
 
 void MotionController::startTurn(const MotionCommand& command) {

@@ -9,12 +9,12 @@ namespace robot {
 
 namespace {
 
-bool near(float a, float b, float tolerance) { return absF(a - b) <= tolerance; }
+bool near(Real a, Real b, Real tolerance) { return absF(a - b) <= tolerance; }
 
 }  // namespace
 
 Stabiliser::Stabiliser() {
-  float largest = 0.0f;
+  Real largest = 0.0f;
   for (uint8_t i = 0; i < kLqrInputCount; ++i) {
     for (uint8_t j = 0; j < kLqrStateCount; ++j) {
       gain_[i][j] = kernel::progmemRead(&kLqrGain[i][j]);
@@ -23,8 +23,8 @@ Stabiliser::Stabiliser() {
   }
   // The wheel geometry (sum of the columns zero, sin 0 = 0) gives this structure; the generated
   // gains are rounded to six digits, hence the tolerance.
-  const float tolerance = 1e-5f * largest;
-  const float(&k)[kLqrInputCount][kLqrStateCount] = gain_;
+  const Real tolerance = 1e-5f * largest;
+  const Real(&k)[kLqrInputCount][kLqrStateCount] = gain_;
   structured_ =
       near(k[0][1], 0.0f, tolerance) && near(k[0][3], 0.0f, tolerance) &&
       near(k[1][0], -0.5f * k[0][0], tolerance) && near(k[2][0], -0.5f * k[0][0], tolerance) &&
@@ -33,43 +33,93 @@ Stabiliser::Stabiliser() {
   setBatteryVoltage(12.0f);
 }
 
-void Stabiliser::setBatteryVoltage(float batteryV) {
-  if (gainsStale_) {
-    // The second half of a change: the gains in duty (spread over two calls so that no
-    // control step carries both halves).
-    updateDutyGains();
-    return;
+void Stabiliser::updateBattery() {
+  // One stage per allowed call, so that no control step carries more than two float
+  // operations of it: the clamp and the change, the new force per duty, the new band, two
+  // Newton steps in two stages each, the limit, the gains in duty in two.
+  switch (stage_) {
+    case 1: {
+      // Integer compares on the order keys (a NaN reading is clamped to the lower limit).
+      const auto key = orderKey(newBatteryV_);
+      Real volts = newBatteryV_;
+      if (!(key > orderKey(static_cast<Real>(kMinBatteryV))) || nonFinite(newBatteryV_)) {
+        volts = kMinBatteryV;
+      } else if (key > orderKey(static_cast<Real>(kMaxBatteryV))) {
+        volts = kMaxBatteryV;
+      }
+      const auto voltsKey = orderKey(volts);
+      if (haveScale_ && voltsKey > bandLowKey_ && voltsKey < bandHighKey_) {
+        stage_ = 0;  // outside the band only before the clamp
+        break;
+      }
+      const Real changeV = volts - batteryV_;
+      batteryV_ = volts;
+      if (!haveScale_ || !absBelow(changeV, static_cast<Real>(kNewtonRangeV))) {
+        // A jump (or the first reading): by division, at once.
+        newForcePerDuty_ = kLqrDriveForcePerVoltNPerV * batteryV_;
+        dutyPerN_ = 1.0f / newForcePerDuty_;
+        haveScale_ = true;
+        updateDutyGains();
+        setBand();
+        stage_ = 0;
+        break;
+      }
+      // Two Newton steps y (2 - a y) from the previous reciprocal instead of a division: the
+      // relative error e = 1 - a y0 is below 0.5 V / 9 V, e^4 below 1e-5.
+      newDutyPerN_ = dutyPerN_;
+      stage_ = 2;
+      break;
+    }
+    case 2:
+      newForcePerDuty_ = kLqrDriveForcePerVoltNPerV * batteryV_;
+      stage_ = 3;
+      break;
+    case 3:
+      setBand();
+      stage_ = 4;
+      break;
+    case 4:
+    case 6:
+      newtonFactor_ = 2.0f - newForcePerDuty_ * newDutyPerN_;
+      ++stage_;
+      break;
+    case 5:
+      newDutyPerN_ = newDutyPerN_ * newtonFactor_;
+      stage_ = 6;
+      break;
+    case 7:
+      dutyPerN_ = newDutyPerN_ * newtonFactor_;
+      stage_ = 8;
+      break;
+    case 8:
+      limitDuty_ = toDuty(kLqrCorrectionMaxN * dutyPerN_);
+      if (!structured_) {
+        updateDutyGains();
+        stage_ = 0;
+        break;
+      }
+      stage_ = 9;
+      break;
+    case 9:
+      dutyGain_[0][0] = gain_[0][0] * dutyPerN_;
+      dutyGain_[0][2] = gain_[0][2] * dutyPerN_;
+      stage_ = 10;
+      break;
+    default:
+      dutyGain_[1][1] = gain_[1][1] * dutyPerN_;
+      dutyGain_[1][3] = gain_[1][3] * dutyPerN_;
+      stage_ = 0;
+      break;
   }
-  // Integer compares on the order keys (a NaN reading is clamped to the lower limit).
-  float volts = batteryV;
-  const int32_t key = orderKey(volts);
-  if (!(key > orderKey(kMinBatteryV)) || nonFinite(volts)) {
-    volts = kMinBatteryV;
-  } else if (key > orderKey(kMaxBatteryV)) {
-    volts = kMaxBatteryV;
-  }
-  const float changeV = volts - batteryV_;
-  if (haveScale_ && absBelow(changeV, kVoltageHysteresisV)) {
-    return;
-  }
-  const float forcePerDuty = kLqrDriveForcePerVoltNPerV * volts;
-  batteryV_ = volts;
-  if (haveScale_ && absBelow(changeV, kNewtonRangeV)) {
-    // Two Newton steps y (2 - a y) from the previous reciprocal instead of a division: the
-    // relative error e = 1 - a y0 is below 0.5 V / 9 V, e^4 below 1e-5.
-    dutyPerN_ = dutyPerN_ * (2.0f - forcePerDuty * dutyPerN_);
-    dutyPerN_ = dutyPerN_ * (2.0f - forcePerDuty * dutyPerN_);
-    gainsStale_ = true;
-    return;
-  }
-  dutyPerN_ = 1.0f / forcePerDuty;
-  haveScale_ = true;
-  updateDutyGains();
+}
+
+void Stabiliser::setBand() {
+  bandLowKey_ = orderKey(batteryV_ - kVoltageHysteresisV);
+  bandHighKey_ = orderKey(batteryV_ + kVoltageHysteresisV);
 }
 
 void Stabiliser::updateDutyGains() {
-  gainsStale_ = false;
-  limitDuty_ = kLqrCorrectionMaxN * dutyPerN_;
+  limitDuty_ = toDuty(kLqrCorrectionMaxN * dutyPerN_);
   if (structured_) {
     dutyGain_[0][0] = gain_[0][0] * dutyPerN_;
     dutyGain_[0][2] = gain_[0][2] * dutyPerN_;
@@ -84,34 +134,12 @@ void Stabiliser::updateDutyGains() {
   }
 }
 
-void Stabiliser::compute(const float x[kLqrStateCount], float dutyCorrection[kLqrInputCount]) {
-  float u[kLqrInputCount];
-  if (structured_) {
-    // u1 = -a, u2 = a/2 - b, u3 = a/2 + b with a = K11 phi + K13 phi_dot, b = K22 psi + K24
-    // psi_dot (1-based indices as in docs/control-design.md).
-    const float a = dutyGain_[0][0] * x[0] + dutyGain_[0][2] * x[2];
-    const float b = dutyGain_[1][1] * x[1] + dutyGain_[1][3] * x[3];
-    const float half = halfOf(a);
-    u[0] = -a;
-    u[1] = half - b;
-    u[2] = half + b;
-  } else {
-    for (uint8_t i = 0; i < kLqrInputCount; ++i) {
-      const float* k = dutyGain_[i];
-      u[i] = -(k[0] * x[0] + k[1] * x[1] + k[2] * x[2] + k[3] * x[3]);
-    }
-  }
-  bool limited = false;
+void Stabiliser::compute(const Real x[kLqrStateCount], Real dutyCorrection[kLqrInputCount]) {
+  Duty d[kLqrInputCount];
+  computeDuty(x, d);
   for (uint8_t i = 0; i < kLqrInputCount; ++i) {
-    float d = u[i];
-    if (!absBelow(d, limitDuty_)) {
-      limited = true;
-      d = clampF(d, -limitDuty_, limitDuty_);
-    }
-    dutyCorrection_[i] = d;
-    dutyCorrection[i] = d;
+    dutyCorrection[i] = dutyToReal(d[i]);
   }
-  limited_ = limited;
 }
 
 }  // namespace robot

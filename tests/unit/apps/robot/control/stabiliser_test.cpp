@@ -70,9 +70,17 @@ TEST(StabiliserTest, BatteryVoltageIsClampedAndHysteretic) {
   const float at12 = s.dutyPerN();
   s.setBatteryVoltage(12.04f);
   EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
-  s.setBatteryVoltage(11.9f);  // Newton steps from the 12-V scale ...
+  s.setBatteryVoltage(11.9f, false);  // latched; the work waits for an allowed call
+  EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
+  for (int call = 0; call < 6; ++call) {
+    s.setBatteryVoltage(11.9f);  // the change, the force, the band, Newton steps from 12 V ...
+    EXPECT_FLOAT_EQ(s.dutyPerN(), at12);
+  }
+  s.setBatteryVoltage(11.9f);  // ... the last one publishes the scale ...
   EXPECT_NEAR(s.dutyPerN(), 1.0f / (kLqrDriveForcePerVoltNPerV * 11.9f), 1e-5f * s.dutyPerN());
-  s.setBatteryVoltage(11.9f);  // ... and the gains in the next call
+  for (int call = 0; call < 3; ++call) {
+    s.setBatteryVoltage(11.9f);  // ... then the limit and the gains in three calls
+  }
   const float x[4] = {0.02f, 0.0f, 0.0f, 0.0f};
   float duty[3];
   s.compute(x, duty);
