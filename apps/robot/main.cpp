@@ -37,10 +37,7 @@ board::Motor2 motor2(kMotorSlewPermillePerMs);
 board::Motor3 motor3(kMotorSlewPermillePerMs);
 board::Pump pump;
 
-drivers::EncoderSpeed wheelSpeeds[3] = {drivers::EncoderSpeed(board::kEncoderCountsPerWheelRev),
-                                        drivers::EncoderSpeed(board::kEncoderCountsPerWheelRev),
-                                        drivers::EncoderSpeed(board::kEncoderCountsPerWheelRev)};
-float wheelSpeedRadPerS[3] = {0.0f, 0.0f, 0.0f};
+drivers::EncoderSpeeds<3> wheelSpeeds(board::kEncoderCountsPerWheelRev);
 bool isImuSampleFresh = false;
 
 // The observer checks samples against the ranges the IMU is configured with.
@@ -163,16 +160,15 @@ void takeMotionCommand() {
 void controlTask() {
   takeMotionCommand();
   const uint32_t nowUs = kernel::port::cycles() / (kernel::port::kCyclesPerSecond / 1000000UL);
-  wheelSpeedRadPerS[0] = wheelSpeeds[0].update(board::Encoder1::count(), nowUs);
-  wheelSpeedRadPerS[1] = wheelSpeeds[1].update(board::Encoder2::count(), nowUs);
-  wheelSpeedRadPerS[2] = wheelSpeeds[2].update(board::Encoder3::count(), nowUs);
+  const int32_t counts[3] = {board::Encoder1::count(), board::Encoder2::count(),
+                             board::Encoder3::count()};
 
   robot::ControlInputs in;
+  wheelSpeeds.update(counts, nowUs, in.wheelRadPerS);
   in.command = motionCommand;
   for (uint8_t i = 0; i < 3; ++i) {
     in.accelMps2[i] = imuSample.accelMps2[i];
     in.gyroRadPerS[i] = imuSample.gyroRadPerS[i];
-    in.wheelRadPerS[i] = wheelSpeedRadPerS[i];
   }
   in.imuFresh = isImuSampleFresh;
   isImuSampleFresh = false;

@@ -51,25 +51,42 @@ class QuadratureDecoder {
   uint8_t state_ = 0;  // (A << 1) | B
 };
 
-/// Wheel speed from two count samples: counts per output-shaft revolution (after 4x decoding
-/// and the gearbox) and the sample spacing.
-class EncoderSpeed {
+/// Wheel speeds of `kWheels` encoders sampled together, from two count samples each: counts per
+/// wheel revolution (after 4x decoding and the gearbox) and the common sample spacing. The
+/// interval is shared, so one update costs one float division for all the wheels (a division is
+/// ~490 cycles on the AVR, a multiply ~130).
+template <uint8_t kWheels>
+class EncoderSpeeds {
  public:
-  /// @param countsPerWheelRev counts per wheel revolution, > 0 (e.g. 64 CPR x 4 ... see board)
-  explicit EncoderSpeed(float countsPerWheelRev)
+  /// @param countsPerWheelRev counts per wheel revolution, > 0 (see the board)
+  explicit EncoderSpeeds(float countsPerWheelRev)
       : radPerCount_(6.2831853f / countsPerWheelRev), radUsPerCountS_(radPerCount_ * 1.0e6f) {}
 
-  /// Takes the count read at `nowUs` (a free-running microsecond clock) and returns the wheel
-  /// speed in rad/s over the interval since the previous call (0 for the first call).
-  float update(int32_t count, uint32_t nowUs);
+  /// Takes the counts read at `nowUs` (a free-running microsecond clock) and writes each wheel's
+  /// speed in rad/s over the interval since the previous call (0 for the first call). Unsigned
+  /// time differences survive the clock wrapping.
+  void update(const int32_t counts[kWheels], uint32_t nowUs, float speedsRadPerS[kWheels]) {
+    float radPerCount = 0.0f;  // per count over this interval, rad/s
+    if (hasSample_ && nowUs != lastUs_) {
+      radPerCount = radUsPerCountS_ / static_cast<float>(nowUs - lastUs_);
+    }
+    for (uint8_t i = 0; i < kWheels; ++i) {
+      speedsRadPerS[i] = static_cast<float>(counts[i] - lastCount_[i]) * radPerCount;
+      lastCount_[i] = counts[i];
+    }
+    lastUs_ = nowUs;
+    hasSample_ = true;
+  }
 
-  /// Wheel angle in rad of the latest count.
-  float angleRad() const { return static_cast<float>(lastCount_) * radPerCount_; }
+  /// Wheel `wheel`'s angle in rad of the latest count.
+  float angleRad(uint8_t wheel) const {
+    return static_cast<float>(lastCount_[wheel]) * radPerCount_;
+  }
 
  private:
   float radPerCount_;
-  float radUsPerCountS_;  // radPerCount_ * 1e6: one multiply and one division per update
-  int32_t lastCount_ = 0;
+  float radUsPerCountS_;  // radPerCount_ * 1e6
+  int32_t lastCount_[kWheels] = {};
   uint32_t lastUs_ = 0;
   bool hasSample_ = false;
 };

@@ -87,8 +87,8 @@ def test_phase1_beyond_table3(tmp_path, scenario, speed_mps, settle_s, final_til
 # and tee branches (0.75 D) in 9-15 in, each command carrying its fitting's geometry and sent
 # when the robot reaches the fitting. (scenario, world configuration, angle deg, centreline
 # radius in D, run diameter in). Measured (docs/control.md): every turn succeeded, rotation
-# error at exit -0.5..+0.9 deg in bends and -2.5..-0.5 deg in tees, largest tilt inside 0.9-2.2
-# deg in bends and 4.4-7.7 deg in tees (the branch opening under a wheel), passage time within
+# error at exit -0.6..+1.2 deg in bends and -2.9..-0.2 deg in tees, largest tilt inside 0.9-2.3
+# deg in bends and 4.4-7.9 deg in tees (the branch opening under a wheel), passage time within
 # 5 % of arc / speed, then phase 1 with no fault.
 TURNS = [
     (f"turn-bend{angle}{'' if d == 14 else f'-pipe{d}'}", f"bend{angle}", angle, 1.5, d)

@@ -19,7 +19,7 @@ struct ControlInputs {
   float accelMps2[3];     ///< MPU-6050 specific force in B, m/s^2
   float gyroRadPerS[3];   ///< MPU-6050 rates in B, rad/s
   bool imuFresh;          ///< a new IMU sample arrived since the previous step
-  float wheelRadPerS[3];  ///< wheel speeds (drivers::EncoderSpeed), rad/s, + = forward
+  float wheelRadPerS[3];  ///< wheel speeds (drivers::EncoderSpeeds), rad/s, + = forward
   float batteryV;         ///< battery terminal voltage, V
 };
 

@@ -49,20 +49,35 @@ TEST(QuadratureDecoderTest, RepeatedLevelsWithoutChangeDoNotCount) {
   EXPECT_EQ(decoder.invalidTransitions(), 0);
 }
 
-TEST(EncoderSpeedTest, ComputesWheelSpeedFromCountsOverTime) {
+TEST(EncoderSpeedsTest, ComputesEachWheelsSpeedFromCountsOverTheCommonInterval) {
   // 64 CPR x 4 edges x 30:1 gearbox = 7680 counts per wheel revolution.
-  drivers::EncoderSpeed speed(7680.0f);
-  EXPECT_FLOAT_EQ(speed.update(0, 1000000), 0.0f) << "first sample has no interval";
-  // 1920 counts (a quarter turn) in 100 ms: pi/2 rad / 0.1 s.
-  EXPECT_NEAR(speed.update(1920, 1100000), 15.70796f, 1e-3f);
-  EXPECT_NEAR(speed.update(1920 - 768, 1200000), -6.283185f, 1e-3f);
-  EXPECT_NEAR(speed.angleRad(), 1152.0f / 7680.0f * 6.2831853f, 1e-5f);
+  drivers::EncoderSpeeds<3> speeds(7680.0f);
+  float radPerS[3] = {-1.0f, -1.0f, -1.0f};
+  const int32_t start[3] = {0, 100, -50};
+  speeds.update(start, 1000000, radPerS);
+  for (float w : radPerS) {
+    EXPECT_FLOAT_EQ(w, 0.0f) << "first sample has no interval";
+  }
+  // In 100 ms: a quarter turn forward, standing, a tenth of a turn backward.
+  const int32_t later[3] = {1920, 100, -50 - 768};
+  speeds.update(later, 1100000, radPerS);
+  EXPECT_NEAR(radPerS[0], 15.70796f, 1e-3f);
+  EXPECT_FLOAT_EQ(radPerS[1], 0.0f);
+  EXPECT_NEAR(radPerS[2], -6.283185f, 1e-3f);
+  EXPECT_NEAR(speeds.angleRad(0), 1920.0f / 7680.0f * 6.2831853f, 1e-5f);
+  EXPECT_NEAR(speeds.angleRad(2), -818.0f / 7680.0f * 6.2831853f, 1e-5f);
+  speeds.update(later, 1100000, radPerS);
+  EXPECT_FLOAT_EQ(radPerS[0], 0.0f) << "no interval: no speed, not a division by zero";
 }
 
-TEST(EncoderSpeedTest, SurvivesTheMicrosecondClockWrapping) {
-  drivers::EncoderSpeed speed(100.0f);
-  speed.update(0, 0xFFFFFF00U);
-  EXPECT_NEAR(speed.update(10, 0xFFFFFF00U + 100000U), 10.0f / 100.0f * 6.2831853f / 0.1f, 1e-3f);
+TEST(EncoderSpeedsTest, SurvivesTheMicrosecondClockWrapping) {
+  drivers::EncoderSpeeds<1> speed(100.0f);
+  float radPerS[1] = {0.0f};
+  const int32_t first[1] = {0};
+  const int32_t second[1] = {10};
+  speed.update(first, 0xFFFFFF00U, radPerS);
+  speed.update(second, 0xFFFFFF00U + 100000U, radPerS);
+  EXPECT_NEAR(radPerS[0], 10.0f / 100.0f * 6.2831853f / 0.1f, 1e-3f);
 }
 
 TEST(QuadratureEncoderTest, ShellReadsThePinsInTheIsr) {

@@ -1,7 +1,7 @@
 // tests/unit/apps/robot/control/closed_loop_world.hpp — what the host runs of the motion
 // controller against hil/sim's World share: a straight 14-in pipe scenario with a start tilt, and
 // the world's raw sensor readings turned into ControlInputs as the firmware's drivers do
-// (drivers/mpu6050 toSi at AFS_SEL 0 / FS_SEL 0, drivers::EncoderSpeed, the battery divider).
+// (drivers/mpu6050 toSi at AFS_SEL 0 / FS_SEL 0, drivers::EncoderSpeeds, the battery divider).
 // Used by closed_loop_test.cpp and tests/target/host/control_trace_recorder.cpp.
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
@@ -49,18 +49,15 @@ class WorldSensors {
     }
     in.imuFresh = true;
     const hil::sim::EncoderSample enc = world.readEncoders();
-    for (std::size_t i = 0; i < 3; ++i) {
-      in.wheelRadPerS[i] = encoder_[i].update(enc.counts[i], nowUs);
-    }
+    const int32_t counts[3] = {enc.counts[0], enc.counts[1], enc.counts[2]};
+    encoders_.update(counts, nowUs, in.wheelRadPerS);
     in.batteryV = static_cast<float>(world.readBatteryAdc()) * 5.0f / 1024.0f / 0.25f;
   }
 
  private:
   static constexpr float kAccelPerLsb = 2.0f * 9.80665f / 32768.0f;
   static constexpr float kGyroPerLsb = 250.0f * 3.14159265f / 180.0f / 32768.0f;
-  drivers::EncoderSpeed encoder_[3] = {drivers::EncoderSpeed(1216.0f),
-                                       drivers::EncoderSpeed(1216.0f),
-                                       drivers::EncoderSpeed(1216.0f)};
+  drivers::EncoderSpeeds<3> encoders_{1216.0f};
 };
 
 }  // namespace closedloop
