@@ -83,27 +83,38 @@ def test_phase1_beyond_table3(tmp_path, scenario, speed_mps, settle_s, final_til
     assert abs(truth["phi_deg"]) < final_tilt_deg and abs(truth["psi_deg"]) < final_tilt_deg
 
 
-# The turn phase (hil/scenarios/turn-*.yaml): bends of 45/90/135 deg (1.5 D) in 9, 14 and 22 in,
-# and tee branches (0.75 D) in 9-15 in, each command carrying its fitting's geometry and sent
-# when the robot reaches the fitting. (scenario, world configuration, angle deg, centreline
-# radius in D, run diameter in). Measured (docs/control.md): every turn succeeded, rotation
-# error at exit -0.6..+1.2 deg in bends and -2.9..-0.2 deg in tees, largest tilt inside 0.9-2.3
-# deg in bends and 4.4-7.9 deg in tees (the branch opening under a wheel), passage time within
-# 5 % of arc / speed, then phase 1 with no fault.
+# The turn phase (hil/scenarios/turn-*.yaml): bends of 45/90/135 deg (1.5 D) to the left in 9,
+# 14 and 22 in, 45 and 90 deg up and down in 14 in, and tee branches (0.75 D) in 9-15 in, each
+# command carrying its fitting's geometry and sent when the robot reaches the fitting.
+# (scenario, world configuration, angle deg, centreline radius in D, run diameter in, bound on
+# |rotation error| deg, bound on the largest tilt inside deg). Measured (docs/control.md): every
+# turn succeeded; rotation error at exit -0.6..+1.2 deg in the left bends, -2.6..+2.4 deg up and
+# down, -2.9..-0.2 deg in tees; largest tilt inside 0.9-2.3 deg in the left bends, 2.4-4.5 deg
+# up and down, 4.4-7.9 deg in tees (the branch opening under a wheel); passage time within 5 %
+# of arc / speed; then phase 1 with no fault.
+LEFT_BEND = (2.0, 4.0)
+VERTICAL_BEND = (4.0, 7.0)
+TEE = (4.0, 10.0)
 TURNS = [
-    (f"turn-bend{angle}{'' if d == 14 else f'-pipe{d}'}", f"bend{angle}", angle, 1.5, d)
+    (f"turn-bend{angle}{'' if d == 14 else f'-pipe{d}'}", f"bend{angle}", angle, 1.5, d, *LEFT_BEND)
     for d in (9, 14, 22) for angle in (45, 90, 135)
 ] + [
-    ("turn-tee-pipe9", "teeBranch", 90, 0.75, 9),
-    ("turn-tee-pipe12", "teeBranch", 90, 0.75, 12),
-    ("turn-tee-pipe14-branch10", "teeBranch", 90, 0.75, 14),
-    ("turn-tee-pipe15", "teeBranch", 90, 0.75, 15),
+    (f"turn-bend{angle}-{way}", f"bend{angle}", angle, 1.5, 14, *VERTICAL_BEND)
+    for angle in (45, 90) for way in ("up", "down")
+] + [
+    ("turn-tee-pipe9", "teeBranch", 90, 0.75, 9, *TEE),
+    ("turn-tee-pipe12", "teeBranch", 90, 0.75, 12, *TEE),
+    ("turn-tee-pipe14-branch10", "teeBranch", 90, 0.75, 14, *TEE),
+    ("turn-tee-pipe15", "teeBranch", 90, 0.75, 15, *TEE),
 ]
 
 
-@pytest.mark.parametrize("scenario,configuration,angle_deg,radius_d,diameter_in", TURNS)
+@pytest.mark.parametrize(
+    "scenario,configuration,angle_deg,radius_d,diameter_in,rotation_bound_deg,tilt_bound_deg",
+    TURNS)
 def test_turn_through_a_fitting_succeeds_and_returns_to_phase1(
-        tmp_path, scenario, configuration, angle_deg, radius_d, diameter_in):
+        tmp_path, scenario, configuration, angle_deg, radius_d, diameter_in, rotation_bound_deg,
+        tilt_bound_deg):
     report, console = run_control(tmp_path, scenario)
     assert report["result"] == "pass", report["failures"]
     turn_command = report["control"]["commands"][1]
@@ -113,9 +124,8 @@ def test_turn_through_a_fitting_succeeds_and_returns_to_phase1(
     turns = report["control"]["turns"]
     assert len(turns) == 1 and turns[0]["outcome"] == "succeeded", turns
     assert turns[0]["type"] == configuration
-    is_bend = configuration.startswith("bend")
-    assert abs(turns[0]["rotation_error_deg"]) < (2.0 if is_bend else 4.0), turns
-    assert turns[0]["max_tilt_deg"] < (4.0 if is_bend else 10.0), turns
+    assert abs(turns[0]["rotation_error_deg"]) < rotation_bound_deg, turns
+    assert turns[0]["max_tilt_deg"] < tilt_bound_deg, turns
     arc_s = math.radians(angle_deg) * radius_d * diameter_in * 0.0254 / 0.15
     assert turns[0]["duration_s"] < 1.15 * arc_s, "it kept its speed through the fitting"
     truth = report["ground_truth"]

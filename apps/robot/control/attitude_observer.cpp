@@ -18,7 +18,9 @@ constexpr float kStoppedRadPerS = 0.3f;       // wheel speed below one count per
 constexpr float kSpeedFilterS = 0.04f;        // low-pass of the speed before differencing
 constexpr float kInverseSpeedFilterPerS = 1.0f / kSpeedFilterS;
 constexpr float kBiasFilterS = 4.0f;
-constexpr float kMinGravityNorm2 = 24.0f;   // (4.9 m/s^2)^2: half of g is not gravity
+constexpr float kMinGravityNorm2 = 24.0f;  // (4.9 m/s^2)^2: half of g is not gravity
+/// cos 60 deg: in a pipe within 30 deg of vertical the accelerometer's pitch is not fused.
+constexpr float kMinObservedInclinationCos = 0.5f;
 constexpr uint16_t kAxialConfirmSlots = 2;  // 40 ms of a shut gate: axial slip
 
 // Index of the median of three (integer compares of the float order keys).
@@ -42,6 +44,7 @@ uint8_t medianIndex(const Real v[3]) {
 
 AttitudeObserver::AttitudeObserver(const ObserverConfig& config) : config_(config) {
   setPeriod(0.005f);
+  setPipePitch(0.0f);
 }
 
 void AttitudeObserver::setPeriod(float periodS) {
@@ -73,12 +76,30 @@ void AttitudeObserver::reset() {
 
 Real AttitudeObserver::rollRad() const { return atan2F(sinRoll_, cosRoll_); }
 
+void AttitudeObserver::setPipePitch(Real pipePitchRad) {
+  // f_x = a + g sin(incl + p) = a + g sin(incl) + g cos(incl) p to first order in the tilt p:
+  // p = (f_x - a) / (g cos incl) - tan incl. Within 30 deg of vertical (|cos incl| < 1/2) the
+  // pitch moves gravity's share along the pipe too little to be read (none when vertical):
+  // the measurement is 0 there, so the fusion leaks the pitch towards 0 as the yaw leak does
+  // (the arm springs centre the body). Once per turn: a sine, a cosine and a division.
+  pipePitchRad_ = pipePitchRad;
+  const Real cosine = cosF(pipePitchRad);
+  if (absBelow(cosine, kMinObservedInclinationCos)) {
+    pitchPerAccel_ = 0.0f;
+    pipePitchOffset_ = 0.0f;
+    return;
+  }
+  const Real inverseCosine = 1.0f / cosine;
+  pitchPerAccel_ = kInverseGravityS2PerM * inverseCosine;
+  pipePitchOffset_ = sinF(pipePitchRad) * inverseCosine;
+}
+
 void AttitudeObserver::rotateReference(Real axisY, Real axisZ, Real angleRad) {
   // The rotation's component about the horizontal transverse axis is an inclination of the new
   // pipe: it moves from the tilt into the gravity reference. The component about the vertical
   // is in the yaw estimate only as far as the leak left it; the new pipe defines yaw 0.
   const Real pitchTurnRad = angleRad * (axisZ * sinRoll_ - axisY * cosRoll_);
-  pipePitchRad_ += pitchTurnRad;
+  setPipePitch(pipePitchRad_ + pitchTurnRad);
   const Real pitchRad = phiRad_ * sinRoll_ - psiRad_ * cosRoll_ - pitchTurnRad;
   phiRad_ = pitchRad * sinRoll_;
   psiRad_ = -pitchRad * cosRoll_;
@@ -164,7 +185,7 @@ void AttitudeObserver::step(const float accelMps2[3], const float gyroRadPerS[3]
   // One slow part per step, each every kSlots steps with kSlots times the gain.
   switch (slot_) {
     case 0:
-      if (!stale && accelOk_ && rollKnown_) {
+      if (!stale && accelOk_ && rollKnown_ && !pitchHeld_) {
         fuseAccel(accelMps2[0]);
       }
       if (stopped && gyroOk_ && rateQuiet) {
@@ -250,7 +271,7 @@ inline void AttitudeObserver::fuseAccel(Real accelXMps2) {
   // f_x = a_x + g (phi sin(roll) - psi cos(roll)) to first order in the tilt; a_x from the
   // wheels. The innovation is also the disagreement of the IMU's and the wheels' axial
   // accelerations (over g): beyond the gate it is slip, not tilt, and is not fused.
-  const Real measuredPitch = (accelXMps2 - wheelAccelMps2_) * kInverseGravityS2PerM - pipePitchRad_;
+  const Real measuredPitch = (accelXMps2 - wheelAccelMps2_) * pitchPerAccel_ - pipePitchOffset_;
   const Real innovation = measuredPitch - (phiRad_ * sinRoll_ - psiRad_ * cosRoll_);
   if (!pitchKnown_ || gateClosedSteps_ >= kGateResetSlots) {
     // The first fused sample sets the observable component outright (start-up); a gate shut

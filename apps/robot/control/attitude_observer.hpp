@@ -116,10 +116,13 @@ class AttitudeObserver {
 
   /// Re-references the tilt after the pipe itself turned by `angleRad` about the B-frame axis
   /// (0, axisY, axisZ) (unit), at the end of a turn: the part about the horizontal transverse
-  /// axis becomes the pipe's inclination (subtracted from the accelerometer's tilt from now on),
-  /// the part about the vertical is dropped with the yaw estimate (small-angle model: valid
-  /// for inclinations up to about 20 deg).
+  /// axis becomes the pipe's inclination (the accelerometer's pitch is read about it from now
+  /// on, linear in the tilt; beyond 60 deg of inclination it is not read and the pitch leaks to
+  /// zero instead), the part about the vertical is dropped with the yaw estimate.
   void rotateReference(Real axisY, Real axisZ, Real angleRad);
+  /// While `held`, the accelerometer's pitch is not fused (gyro only): for a turn that changes
+  /// the pipe's inclination, whose pitch the accelerometer reads against the old pipe's.
+  void holdPitch(bool held) { pitchHeld_ = held; }
   /// Inclination of the pipe in the observable plane that the turns so far added, rad.
   Real pipePitchRad() const { return pipePitchRad_; }
 
@@ -133,6 +136,7 @@ class AttitudeObserver {
   void checkSlip(const float wheelRadPerS[3]);
   void stepRoll(Real accelY, Real accelZ);
   void setPitchCorrection(Real pitchRad);
+  void setPipePitch(Real pipePitchRad);
 
   ObserverConfig config_;
   Real periodS_ = 0.0f;
@@ -156,6 +160,11 @@ class AttitudeObserver {
   Real phiRad_ = 0.0f;
   Real psiRad_ = 0.0f;
   Real pipePitchRad_ = 0.0f;
+  // The pitch measurement p = (f_x - a) pitchPerAccel_ - pipePitchOffset_, linear about the
+  // pipe's inclination: 1 / (g cos incl) and tan incl; both 0 where gravity shows no pitch.
+  Real pitchPerAccel_ = 0.0f;
+  Real pipePitchOffset_ = 0.0f;
+  bool pitchHeld_ = false;
   Real pitchCorrectionPhiRad_ = 0.0f;  // computed in slot 0, applied in slot 2: pitch sin roll
   Real pitchCorrectionPsiRad_ = 0.0f;  // and pitch cos roll
   Real phiRateRadPerS_ = 0.0f;

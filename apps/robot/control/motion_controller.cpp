@@ -204,6 +204,7 @@ inline void MotionController::stepStraight(ControlOutputs& out) {
 }
 
 void MotionController::enter(MotionPhase phase, const ControlInputs& in) {
+  observer_.holdPitch(false);  // a turn that ends otherwise than complete gives it back too
   const bool wasActive = active(phase_);
   if (!active(phase)) {
     phase_ = phase;
@@ -274,6 +275,11 @@ void MotionController::startTurn(const MotionCommand& command) {
   const float cosSide = cosAzimuth * sinRoll - sinAzimuth * cosRoll;
   turnAxisY_ = -sinSide;
   turnAxisZ_ = cosSide;
+  // A turn with a part about the horizontal transverse axis (up or down) changes the pipe's
+  // inclination as it goes; the accelerometer would read the turn as tilt against the old pipe,
+  // so the pitch is held to the gyro until the turn is over.
+  const float pitchPart = turnAxisZ_ * sinRoll - turnAxisY_ * cosRoll;
+  observer_.holdPitch(!absBelow(pitchPart, 0.5f));
   turnInverseRadiusPerM_ = 1.0f / config_.turnRadiusM;
   turnStartDistanceM_ = observer_.distanceM();
   turnRotationRad_ = 0.0f;
@@ -325,6 +331,7 @@ void MotionController::stepTurn(float wheelSetpointRadPerS[3]) {
   if (planned >= turnAngleRad_ &&
       absF(turnRotationRad_ - turnAngleRad_) <= config_.turnToleranceRad) {
     // Done: the pipe ahead is the turned one, so the tilt is re-referenced to it.
+    observer_.holdPitch(false);
     observer_.rotateReference(turnAxisY_, turnAxisZ_, turnAngleRad_);
     turnComplete_ = true;
     phase_ = MotionPhase::TrackSpeed;

@@ -269,5 +269,52 @@ TEST(AttitudeObserverTest, RotateReferenceDropsAHorizontalTurnAndKeepsAnInclinat
   }
 }
 
+// Roll 90 (wheel 1 up): the body pitches up by `turnDeg` about z of B as it goes through a
+// bend (the gyro sees it; the pitch held to the gyro meanwhile, as the controller does in a
+// turn with a part about the transverse axis), then the reference is rotated to the new pipe.
+Feed afterPitchTurn(float turnDeg) {
+  Feed f;
+  restingAccel(90.0f * kDeg, 0.0f, 0.0f, 0.0f, f.accel);
+  f.run(100);
+  f.observer.holdPitch(true);
+  const int steps = 400;
+  f.gyro[2] = turnDeg * kDeg / (steps * kDt);
+  for (int k = 1; k <= steps; ++k) {
+    restingAccel(90.0f * kDeg, turnDeg * kDeg * k / steps, 0.0f, 0.0f, f.accel);
+    f.run(1);
+  }
+  f.gyro[2] = 0.0f;
+  EXPECT_NEAR(f.observer.phiRad(), turnDeg * kDeg, 0.2f * kDeg) << "gyro only while held";
+  f.observer.holdPitch(false);
+  f.observer.rotateReference(0.0f, 1.0f, turnDeg * kDeg);
+  return f;
+}
+
+TEST(AttitudeObserverTest, ReadsTheTiltAgainstAnInclinedPipeAndLeaksItInAVerticalOne) {
+  {
+    // 45 deg up, then the body sits 3 deg further up than the pipe: the accelerometer's
+    // g sin(48 deg) must read as 3 deg against the inclined pipe (a model linear in the
+    // inclination itself would read -2.4 deg).
+    Feed f = afterPitchTurn(45.0f);
+    EXPECT_NEAR(f.observer.pipePitchRad(), 45.0f * kDeg, 1e-5f);
+    EXPECT_NEAR(f.observer.phiRad(), 0.0f, 0.2f * kDeg);
+    restingAccel(90.0f * kDeg, 48.0f * kDeg, 0.0f, 0.0f, f.accel);
+    f.run(1000);
+    EXPECT_NEAR(f.observer.phiRad(), 3.0f * kDeg, 0.15f * kDeg);
+  }
+  {
+    // Vertical: gravity is along the pipe and shows no pitch; a pitch estimate leaks to 0
+    // (the arm springs centre the body) whatever the accelerometer's x says.
+    Feed f = afterPitchTurn(90.0f);
+    f.gyro[2] = 0.35f;  // 2 deg of tilt appear in the estimate, then the body is still
+    f.run(20);
+    f.gyro[2] = 0.0f;
+    EXPECT_GT(f.observer.phiRad(), 1.5f * kDeg);
+    restingAccel(90.0f * kDeg, 80.0f * kDeg, 0.0f, 0.0f, f.accel);  // would read as -10 deg
+    f.run(1000);
+    EXPECT_NEAR(f.observer.phiRad(), 0.0f, 0.1f * kDeg);
+  }
+}
+
 }  // namespace
 }  // namespace robot
