@@ -142,12 +142,7 @@ def test_duties_agree_with_the_double_precision_reference(tmp_path, steps, speed
     for k in range(steps):
         assert tuple(_as_float32(d) for d in product[k]) == trace.duties[k], f"step {k}"
     assert max(abs(d) for duty in product for d in duty) > 0.05
-    worst = (0.0, 0, 0)
-    for k in range(steps):
-        for wheel in range(3):
-            deviation = abs(product[k][wheel] - reference[k][wheel])
-            if deviation > worst[0]:
-                worst = (deviation, k, wheel)
+    worst = _largest_deviation(product, reference)
     print(
         f"largest |duty - duty_double| = {worst[0]:.3g} at step {worst[1]} wheel {worst[2]} "
         f"over {steps} steps"
@@ -156,6 +151,17 @@ def test_duties_agree_with_the_double_precision_reference(tmp_path, steps, speed
         f"largest |duty - duty_double| = {worst[0]:.3g} at step {worst[1]} wheel {worst[2]}, "
         f"above {REFERENCE_TOLERANCE}"
     )
+
+
+def _largest_deviation(duties, reference) -> tuple[float, int, int]:
+    """(largest |duty - reference|, its step, its wheel) over two runs' per-step duties."""
+    worst = (0.0, 0, 0)
+    for k, (ours, theirs) in enumerate(zip(duties, reference)):
+        for wheel in range(3):
+            deviation = abs(ours[wheel] - theirs[wheel])
+            if deviation > worst[0]:
+                worst = (deviation, k, wheel)
+    return worst
 
 
 @pytest.fixture(scope="module")
@@ -182,17 +188,13 @@ def test_avr_motor_commands_agree_with_the_host(run_simavr, trace_path, trace_el
     assert not avr.other, avr.other
     missing = [k for k in range(STEPS) if k not in avr.steps]
     assert not missing, f"steps without an answer: {missing[:10]}"
-    worst = (0.0, 0, 0)
     identical = 0
     for k in range(STEPS):
         duties, arm, phase = avr.steps[k]
         identical += duties == trace.duties[k]
         assert phase == trace.phases[k], f"step {k}: AVR phase {phase}, host {trace.phases[k]}"
         assert arm == trace.armed[k], f"step {k}: AVR armBridges {arm}, host {trace.armed[k]}"
-        for wheel in range(3):
-            deviation = abs(duties[wheel] - trace.duties[k][wheel])
-            if deviation > worst[0]:
-                worst = (deviation, k, wheel)
+    worst = _largest_deviation([avr.steps[k][0] for k in range(STEPS)], trace.duties)
     print(
         f"largest |duty_avr - duty_host| = {worst[0]:.3g} at step {worst[1]} wheel {worst[2]}; "
         f"{identical} of {STEPS} steps bit-identical"
