@@ -218,3 +218,20 @@ def test_a_corrupted_trace_byte_is_reported_not_used(run_simavr, trace_path, tra
     assert f"e {bad:04x} seq {bad + 1:04x}" in avr.errors, avr.errors
     assert sorted(avr.steps) == [k for k in range(steps) if k != bad]
     assert not avr.other, avr.other
+
+
+def test_the_cost_bench_times_the_straight_and_the_turn_step(run_simavr):
+    """The bench behind scripts/bench's control_step_cycles and control_turn_step_cycles lines:
+    it must time what it says (512 straight steps, 256 turn steps that stay in the turn) and
+    give figures of the right order. Not a timing bound: the figures are in docs/control.md."""
+    elf = _require(BUILD / "robot" / "pipenav-control-bench.elf")
+    names = ("pnControlStepCount", "pnControlStepWorstCycles", "pnControlStepMedianCycles",
+             "pnTurnStepsInTurn", "pnTurnStepWorstCycles", "pnTurnStepMedianCycles",
+             "pnTurnEntryCycles")
+    run = run_simavr(elf, 1.0, reads=names)
+    r = run.reads
+    assert r["pnControlStepCount"] == 512
+    assert r["pnTurnStepsInTurn"] == 256, "the turn section ran in the turn phase"
+    assert 0 < r["pnControlStepMedianCycles"] <= r["pnControlStepWorstCycles"] + 64
+    assert 0 < r["pnTurnStepMedianCycles"] <= r["pnTurnStepWorstCycles"] + 64
+    assert r["pnTurnEntryCycles"] > r["pnTurnStepMedianCycles"], "the entry has sin and cos"

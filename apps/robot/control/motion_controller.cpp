@@ -28,6 +28,8 @@ MotionController::MotionController(const MotionControllerConfig& config)
 void MotionController::setTurnGeometry(float contactRadiusM, float turnRadiusM) {
   contactRadiusM_ = contactRadiusM;
   config_.turnRadiusM = turnRadiusM;
+  wheelPerRateZ_ = contactRadiusM_ * inverseWheelRadiusPerM_;
+  wheelPerRateY_ = kSqrt3Over2 * wheelPerRateZ_;
 }
 
 void MotionController::setPeriod(float periodS) {
@@ -49,6 +51,10 @@ void MotionController::setPeriod(float periodS) {
   feedforwardPerMpsN_ =
       config_.feedforwardVPerRadPerS * kLqrDriveForcePerVoltNPerV * inverseWheelRadiusPerM_;
   feedforwardDutyPerN_ = 0.0f;
+  turnRateSlewPerStep_ = config_.turnRateSlewRadPerS2 * periodS;
+  turnAxisYPerStep_ = turnAxisY_ * periodS;
+  turnAxisZPerStep_ = turnAxisZ_ * periodS;
+  setTurnGeometry(contactRadiusM_, config_.turnRadiusM);
 }
 
 ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
@@ -285,51 +291,57 @@ void MotionController::startTurn(const MotionCommand& command) {
   turnRotationRad_ = 0.0f;
   turnPlannedRad_ = 0.0f;
   turnRateRadPerS_ = 0.0f;
-  turnElapsedS_ = 0.0f;
+  turnSteps_ = 0;
+  turnAxisYPerStep_ = turnAxisY_ * periodS_;
+  turnAxisZPerStep_ = turnAxisZ_ * periodS_;
   float speedMps = absF(command.speedMps);
   if (speedMps < kMinTurnSpeedMps) {
     speedMps = config_.turnSpeedMps;
   }
   targetSpeedMps_ = command.speedMps < 0.0f ? -speedMps : speedMps;
   turnTimeoutS_ = 2.0f * turnAngleRad_ * config_.turnRadiusM / speedMps + config_.turnTimeMarginS;
+  turnTimeoutSteps_ = static_cast<uint32_t>(turnTimeoutS_ / periodS_);
 }
 
 void MotionController::stepTurn(float wheelSetpointRadPerS[3]) {
-  turnElapsedS_ += periodS_;
+  // Float operations only where a value is made (31 of them); compares on the IEEE bits.
+  ++turnSteps_;
   // Error check: the rotation about the turn axis, integrated from the gyro.
-  turnRotationRad_ += periodS_ * (turnAxisY_ * observer_.psiRateRadPerS() +
-                                  turnAxisZ_ * observer_.phiRateRadPerS());
+  turnRotationRad_ += turnAxisYPerStep_ * observer_.psiRateRadPerS() +
+                      turnAxisZPerStep_ * observer_.phiRateRadPerS();
   // Trajectory: the pipe's centreline turns by 1/R per metre travelled.
   const float travelledM = absF(observer_.distanceM() - turnStartDistanceM_);
   float planned = travelledM * turnInverseRadiusPerM_;
   float plannedRate = absF(rampSpeedMps_) * turnInverseRadiusPerM_;
-  if (planned >= turnAngleRad_) {
+  const bool planComplete = !lessF(planned, turnAngleRad_);
+  if (planComplete) {
     planned = turnAngleRad_;
     plannedRate = 0.0f;
   }
   turnPlannedRad_ = planned;
   // The feed-forward rate is slewed so that the wheel differential builds up smoothly.
-  const float slewRadPerS = config_.turnRateSlewRadPerS2 * periodS_;
-  turnRateRadPerS_ += clampF(plannedRate - turnRateRadPerS_, -slewRadPerS, slewRadPerS);
-  const float rateCommand =
-      turnRateRadPerS_ + config_.turnRotationGainPerS * (planned - turnRotationRad_);
-  // The tilt out of the turn plane (the part of (psi, phi) across the turn axis) is steered back
-  // to zero at the same rate gain: the pipe does not turn that way.
-  const float inPlane = turnAxisY_ * observer_.psiRad() + turnAxisZ_ * observer_.phiRad();
-  const float acrossY = observer_.psiRad() - inPlane * turnAxisY_;
-  const float acrossZ = observer_.phiRad() - inPlane * turnAxisZ_;
-  const float rateY = turnAxisY_ * rateCommand - config_.turnRotationGainPerS * acrossY;
-  const float rateZ = turnAxisZ_ * rateCommand - config_.turnRotationGainPerS * acrossZ;
-  // Wheel i's contact speed is v + R_c (omega_y sin(gamma_i) - omega_z cos(gamma_i)).
-  const float rcY = contactRadiusM_ * rateY;
-  const float rcZ = contactRadiusM_ * rateZ;
-  const float v = rampSpeedMps_;
-  wheelSetpointRadPerS[0] = (v - rcZ) * inverseWheelRadiusPerM_;
-  wheelSetpointRadPerS[1] = (v + kSqrt3Over2 * rcY + 0.5f * rcZ) * inverseWheelRadiusPerM_;
-  wheelSetpointRadPerS[2] = (v - kSqrt3Over2 * rcY + 0.5f * rcZ) * inverseWheelRadiusPerM_;
+  turnRateRadPerS_ +=
+      clampF(plannedRate - turnRateRadPerS_, -turnRateSlewPerStep_, turnRateSlewPerStep_);
+  const float gain = config_.turnRotationGainPerS;
+  const float rateCommand = turnRateRadPerS_ + gain * (planned - turnRotationRad_);
+  // The tilt t = (psi, phi) across the turn axis n, t - (t . n) n, is steered back to zero at
+  // the same rate gain (the pipe does not turn that way): omega = n (rate + k t.n) - k t.
+  const float psi = observer_.psiRad();
+  const float phi = observer_.phiRad();
+  const float aboutAxis = rateCommand + gain * (turnAxisY_ * psi + turnAxisZ_ * phi);
+  const float rateY = turnAxisY_ * aboutAxis - gain * psi;
+  const float rateZ = turnAxisZ_ * aboutAxis - gain * phi;
+  // Wheel i's contact speed is v + R_c (omega_y sin(gamma_i) - omega_z cos(gamma_i)), here in
+  // wheel rad/s (gamma 0, 120, 240 deg).
+  const float common = rampSpeedMps_ * inverseWheelRadiusPerM_;
+  const float zPart = wheelPerRateZ_ * rateZ;
+  const float yPart = wheelPerRateY_ * rateY;
+  const float halfZ = halfOf(zPart);
+  wheelSetpointRadPerS[0] = common - zPart;
+  wheelSetpointRadPerS[1] = common + yPart + halfZ;
+  wheelSetpointRadPerS[2] = common - yPart + halfZ;
 
-  if (planned >= turnAngleRad_ &&
-      absF(turnRotationRad_ - turnAngleRad_) <= config_.turnToleranceRad) {
+  if (planComplete && absBelow(turnRotationRad_ - turnAngleRad_, config_.turnToleranceRad)) {
     // Done: the pipe ahead is the turned one, so the tilt is re-referenced to it.
     observer_.holdPitch(false);
     observer_.rotateReference(turnAxisY_, turnAxisZ_, turnAngleRad_);
@@ -337,7 +349,7 @@ void MotionController::stepTurn(float wheelSetpointRadPerS[3]) {
     phase_ = MotionPhase::TrackSpeed;
     return;
   }
-  if (turnElapsedS_ > turnTimeoutS_) {
+  if (turnSteps_ > turnTimeoutSteps_) {
     fault_ = ControlFault::TurnTimeout;
   }
 }

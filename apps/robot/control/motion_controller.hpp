@@ -83,7 +83,7 @@ class MotionController {
   /// Turn: rotation the generator plans now, rad.
   Real turnPlannedRad() const { return turnPlannedRad_; }
   /// Turn: seconds since it started, and its bound.
-  Real turnElapsedS() const { return turnElapsedS_; }
+  Real turnElapsedS() const { return static_cast<Real>(turnSteps_) * periodS_; }
   Real turnTimeoutS() const { return turnTimeoutS_; }
 
  private:
@@ -137,8 +137,16 @@ class MotionController {
   Real turnRotationRad_ = 0.0f;
   Real turnPlannedRad_ = 0.0f;
   Real turnRateRadPerS_ = 0.0f;
-  Real turnElapsedS_ = 0.0f;
   Real turnTimeoutS_ = 0.0f;
+  uint32_t turnSteps_ = 0;         // steps since the turn began
+  uint32_t turnTimeoutSteps_ = 0;  // turnTimeoutS_ in steps
+  // Precomputed for the turn step: the axis times the period, the feed-forward rate's slew per
+  // step, and wheel rad/s per rad/s of body rate about z (R_c / r_w) and y (sqrt(3)/2 R_c / r_w).
+  Real turnAxisYPerStep_ = 0.0f;
+  Real turnAxisZPerStep_ = 0.0f;
+  Real turnRateSlewPerStep_ = 0.0f;
+  Real wheelPerRateZ_ = 0.0f;
+  Real wheelPerRateY_ = 0.0f;
 };
 
 }  // namespace robot

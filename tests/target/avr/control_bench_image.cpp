@@ -1,7 +1,9 @@
 // tests/target/avr/control_bench_image.cpp — measures one motion-control step (observer, LQR,
 // three wheel PIDs: MotionController::step in TrackSpeed) in simavr for scripts/bench: 512
 // steps on a synthetic sensor sequence (a decaying tilt oscillation, wheels speeding up with
-// encoder-like quantisation, battery sag), each timed with Timer1 (clk/1 since boot).
+// encoder-like quantisation, battery sag), each timed with Timer1 (clk/1 since boot); then 256
+// steps of the turn phase (observer, turn generator, three wheel PIDs) on a body rotating with
+// the pipe.
 // SPDX-License-Identifier: Apache-2.0
 #include <avr/interrupt.h>
 #include <avr/io.h>
@@ -22,18 +24,43 @@ volatile uint16_t pnWheelPidCycles = 0;  // the general update() (the turn's pat
 // The straight-phase forms: the LQR in Duty and one PID step on formed Duty terms.
 volatile uint16_t pnStabiliserDutyCycles = 0;
 volatile uint16_t pnWheelPidDutyCycles = 0;
+// The turn phase: the step that starts it (a sine and a cosine), then the steps inside it.
+volatile uint16_t pnTurnEntryCycles = 0;
+volatile uint16_t pnTurnStepWorstCycles = 0;
+volatile uint16_t pnTurnStepMedianCycles = 0;
+volatile uint16_t pnTurnStepsInTurn = 0;  // of the timed turn steps, those still in the turn
 // A sum of the outputs, so the compiler cannot drop the work.
 volatile float pnControlBenchChecksum = 0.0f;
 
 namespace {
 
 constexpr uint16_t kSteps = 512;
-constexpr uint16_t kBins = 128;       // histogram of cycles / kBinCycles for the median
-constexpr uint16_t kBinCycles = 128;  // 128 bins x 128 cycles = up to 16384 cycles
+constexpr uint16_t kTurnSteps = 256;
+constexpr uint16_t kBins = 160;       // histogram of cycles / kBinCycles for the median
+constexpr uint16_t kBinCycles = 128;  // 160 bins x 128 cycles = up to 20480 cycles
 
 uint16_t histogram[kBins];
 
 robot::MotionController controller;
+
+void count(uint16_t cycles) {
+  const uint16_t bin = cycles / kBinCycles;
+  ++histogram[bin < kBins ? bin : kBins - 1];
+}
+
+// The median of the `steps` counted since the histogram was cleared (bin centre), and clears it.
+uint16_t takeMedian(uint16_t steps) {
+  uint16_t seen = 0;
+  uint16_t median = 0;
+  for (uint16_t b = 0; b < kBins; ++b) {
+    seen += histogram[b];
+    if (median == 0 && seen >= steps / 2) {
+      median = static_cast<uint16_t>(b * kBinCycles + kBinCycles / 2);
+    }
+    histogram[b] = 0;
+  }
+  return median;
+}
 
 }  // namespace
 
@@ -86,18 +113,38 @@ int main() {
       worst = cycles;
       pnControlStepWorstIndex = k;
     }
-    const uint16_t bin = cycles / kBinCycles;
-    ++histogram[bin < kBins ? bin : kBins - 1];
+    count(cycles);
   }
-  uint16_t seen = 0;
-  uint16_t median = 0;
-  for (uint16_t b = 0; b < kBins; ++b) {
-    seen += histogram[b];
-    if (seen >= kSteps / 2) {
-      median = static_cast<uint16_t>(b * kBinCycles + kBinCycles / 2);
-      break;
+  pnControlStepWorstCycles = worst;
+  pnControlStepMedianCycles = takeMedian(kSteps);
+  pnControlStepCount = kSteps;
+
+  // A 90-degree turn to the left at 0.3 m/s; with wheel 1 on top (gravity along y) the turn
+  // axis is +y of B. The body rotates with the pipe at v / R (1.5 D of 14 in) while the wheels
+  // roll at about the common speed, so the generator, the error check and the three PIDs on
+  // their own wheels run every step; the turn does not complete within the steps.
+  in.command = robot::MotionCommand{robot::MotionPhase::Turn, 0.3f, 1.5707963f, -1.5707963f};
+  uint16_t turnWorst = 0;
+  for (uint16_t k = 0; k <= kTurnSteps; ++k) {
+    in.gyroRadPerS[1] = 0.3f / 0.5334f + 0.002f * static_cast<float>(k & 3);
+    in.gyroRadPerS[2] = 0.001f * static_cast<float>(k & 7);
+    in.wheelRadPerS[0] = 10.0f + 1.0333f * static_cast<float>(k % 3) - 1.0333f;
+    in.wheelRadPerS[1] = 10.0f - 1.0333f * static_cast<float>(k % 2);
+    in.wheelRadPerS[2] = 10.0f + 1.0333f * static_cast<float>(k % 2);
+    const uint16_t start = TCNT1;
+    const robot::ControlOutputs out = controller.step(in, 0.005f);
+    const uint16_t cycles = static_cast<uint16_t>(TCNT1 - start);
+    pnControlBenchChecksum = pnControlBenchChecksum + out.duty[0] + out.duty[1] + out.duty[2];
+    if (k == 0) {
+      pnTurnEntryCycles = cycles;
+      continue;
     }
+    turnWorst = cycles > turnWorst ? cycles : turnWorst;
+    pnTurnStepsInTurn = pnTurnStepsInTurn + (out.phase == robot::MotionPhase::Turn ? 1 : 0);
+    count(cycles);
   }
+  pnTurnStepWorstCycles = turnWorst;
+  pnTurnStepMedianCycles = takeMedian(kTurnSteps);
   {
     robot::AttitudeObserver observer;
     for (uint8_t k = 0; k < 30; ++k) {
@@ -127,9 +174,6 @@ int main() {
     pnWheelPidDutyCycles = static_cast<uint16_t>(TCNT1 - start);
     pnControlBenchChecksum = pnControlBenchChecksum + d + robot::dutyToFloat(dFixed);
   }
-  pnControlStepWorstCycles = worst;
-  pnControlStepMedianCycles = median;
-  pnControlStepCount = kSteps;
   for (;;) {
   }
 }
