@@ -37,7 +37,10 @@ board::Motor2 motor2(kMotorSlewPermillePerMs);
 board::Motor3 motor3(kMotorSlewPermillePerMs);
 board::Pump pump;
 
-drivers::EncoderSpeeds<3> wheelSpeeds(board::kEncoderCountsPerWheelRev);
+// Over the kernel's cycle counter: its 32-bit differences are wrap-safe (a microsecond clock
+// derived from it would wrap at 2^28 and give a zero speed every 268 s).
+drivers::EncoderSpeeds<3> wheelSpeeds(board::kEncoderCountsPerWheelRev,
+                                      static_cast<float>(kernel::port::kCyclesPerSecond));
 bool isImuSampleFresh = false;
 
 // The observer checks samples against the ranges the IMU is configured with.
@@ -153,18 +156,19 @@ void takeMotionCommand() {
     return;
   }
   controller.setTurnGeometry(turnGeometry.contactRadiusM(), turnGeometry.turnRadiusM());
+  controller.commandIsNew();
 }
 
 // Every 5 ms: encoders and the newest IMU sample in, one control step (observer, LQR, three
 // wheel PIDs, the phase logic), motors out. Idle keeps the bridges disarmed.
 void controlTask() {
   takeMotionCommand();
-  const uint32_t nowUs = kernel::port::cycles() / (kernel::port::kCyclesPerSecond / 1000000UL);
+  const uint32_t now = kernel::port::cycles();
   const int32_t counts[3] = {board::Encoder1::count(), board::Encoder2::count(),
                              board::Encoder3::count()};
 
   robot::ControlInputs in;
-  wheelSpeeds.update(counts, nowUs, in.wheelRadPerS);
+  wheelSpeeds.update(counts, now, in.wheelRadPerS);
   in.command = motionCommand;
   for (uint8_t i = 0; i < 3; ++i) {
     in.accelMps2[i] = imuSample.accelMps2[i];
@@ -253,8 +257,10 @@ void formatDeviceLines(common::TextBuffer& out, uint8_t index) {
 // A command line from the console (the bench's command source on the Mega board): a motion
 // command replaces the one in force, as a rig frame does; the last one from either stays.
 void onConsoleLine(char* line, common::TextBuffer& reply) {
-  robot::runConsoleCommand(line, motionCommand, turnGeometry, reply);
-  controller.setTurnGeometry(turnGeometry.contactRadiusM(), turnGeometry.turnRadiusM());
+  if (robot::runConsoleCommand(line, motionCommand, turnGeometry, reply)) {
+    controller.setTurnGeometry(turnGeometry.contactRadiusM(), turnGeometry.turnRadiusM());
+    controller.commandIsNew();
+  }
 }
 
 common::ConsoleService consoleService(&board::consoleWrite, scheduler, {2, &formatDeviceLines},

@@ -8,7 +8,9 @@ bool takeControlCommandFrame(const hil::protocol::ControlCommand& frame, MotionC
                              TurnGeometry& geometry) {
   const uint16_t diameterMm = frame.pipeDiameterMm;
   const uint8_t radiusEighths = frame.turnRadiusEighthD;
-  if ((diameterMm != 0 && (diameterMm < kMinPipeDiameterMm || diameterMm > kMaxPipeDiameterMm)) ||
+  const bool isTurn = frame.phase == static_cast<uint8_t>(MotionPhase::Turn);
+  if ((isTurn && (diameterMm == 0 || radiusEighths == 0)) ||
+      (diameterMm != 0 && (diameterMm < kMinPipeDiameterMm || diameterMm > kMaxPipeDiameterMm)) ||
       (radiusEighths != 0 &&
        (radiusEighths < kMinTurnRadiusEighthD || radiusEighths > kMaxTurnRadiusEighthD))) {
     return false;

@@ -32,9 +32,10 @@ constexpr uint16_t kMaxPipeDiameterMm = 600;
 constexpr uint8_t kMinTurnRadiusEighthD = 4;
 constexpr uint8_t kMaxTurnRadiusEighthD = 63;
 
-/// Takes `frame` into `command` and `geometry`. A geometry field of 0 keeps the value in force.
-/// False, and both left as they were, when a geometry field is outside the ranges above: the
-/// previous command stays in force (the caller counts the refusal).
+/// Takes `frame` into `command` and `geometry`. A geometry field of 0 keeps the value in force,
+/// except in a turn, which must carry its fitting's (never the previous fitting's by accident).
+/// False, and both left as they were, when a turn lacks its geometry or a geometry field is
+/// outside the ranges above: the previous command stays in force (the caller counts it).
 bool takeControlCommandFrame(const hil::protocol::ControlCommand& frame, MotionCommand& command,
                              TurnGeometry& geometry);
 

@@ -58,18 +58,18 @@ bool expectWords(uint8_t count, uint8_t wanted, kernel::FlashString usage,
 
 }  // namespace
 
-void runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometry,
+bool runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometry,
                        common::TextBuffer& reply) {
   const char* words[kMaxWords] = {};
   const uint8_t count = common::splitWords(line, words, kMaxWords);
   if (count == 0 || !common::isSameText(words[0], "motion")) {
     reply.append(PN_FLASH_STRING("error: unknown command '")).append(count == 0 ? "" : words[0]);
     reply.append(PN_FLASH_STRING("' (commands: motion track|hold|idle|turn)"));
-    return;
+    return false;
   }
   if (count == 1) {
     appendCommand(reply, command, geometry);
-    return;
+    return false;
   }
   const char* verb = words[1];
   MotionCommand next = {MotionPhase::Idle, 0.0f, 0.0f, 0.0f};
@@ -77,17 +77,17 @@ void runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometr
   if (common::isSameText(verb, "track")) {
     if (!expectWords(count, 3, PN_FLASH_STRING("motion track <m/s>"), reply) ||
         !parseInRange(words[2], -1.5f, 1.5f, PN_FLASH_STRING("speed"), reply, next.speedMps)) {
-      return;
+      return false;
     }
     next.phase = MotionPhase::TrackSpeed;
   } else if (common::isSameText(verb, "hold")) {
     if (!expectWords(count, 2, PN_FLASH_STRING("motion hold"), reply)) {
-      return;
+      return false;
     }
     next.phase = MotionPhase::HoldStill;
   } else if (common::isSameText(verb, "idle")) {
     if (!expectWords(count, 2, PN_FLASH_STRING("motion idle"), reply)) {
-      return;
+      return false;
     }
   } else if (common::isSameText(verb, "turn")) {
     // The fitting's geometry is part of a turn: one run on the previous fitting's would be a
@@ -104,7 +104,7 @@ void runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometr
                       reply, diameterMm) ||
         !parseInRange(words[5], kMinTurnRadiusEighthD * 0.125f, kMaxTurnRadiusEighthD * 0.125f,
                       PN_FLASH_STRING("radius"), reply, nextGeometry.turnRadiusDiameters)) {
-      return;
+      return false;
     }
     next.phase = MotionPhase::Turn;
     next.turnAngleRad = angleDeg * kRadPerDeg;
@@ -113,11 +113,12 @@ void runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometr
   } else {
     reply.append(PN_FLASH_STRING("error: unknown motion command '")).append(verb);
     reply.append(PN_FLASH_STRING("' (track|hold|idle|turn)"));
-    return;
+    return false;
   }
   command = next;
   geometry = nextGeometry;
   appendCommand(reply, command, geometry);
+  return true;
 }
 
 }  // namespace robot

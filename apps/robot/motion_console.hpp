@@ -19,10 +19,10 @@ namespace robot {
 ///                                      diameter and centreline radius in diameters (the
 ///                                      ranges of motion_command_frame.hpp)
 ///   motion                             the command in force
-/// On success `command` (and for a turn `geometry`) is replaced and the reply is
-/// "ok motion phase=N ..."; otherwise both are unchanged and the reply is "error: ..." naming
-/// what was wrong.
-void runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometry,
+/// True when a new command was taken: `command` (and for a turn `geometry`) is replaced and the
+/// reply is "ok motion phase=N ..." (a bare `motion` replies the same and returns false);
+/// otherwise both are unchanged and the reply is "error: ..." naming what was wrong.
+bool runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometry,
                        common::TextBuffer& reply);
 
 }  // namespace robot

@@ -7,6 +7,7 @@
 
 #include "board.hpp"
 #include "kernel/assert.hpp"
+#include "kernel/spsc_ring.hpp"
 
 namespace board {
 namespace link {
@@ -22,14 +23,13 @@ constexpr uint32_t kStatusPeriodMs = 100;
 
 struct State {
   protocol::Receiver receiver{protocol::Node::Firmware};
-  LinkCounters counters = {0, 0, 0, 0, 0, 0, 0};
+  LinkCounters counters = {0, 0, 0, 0, 0, 0, 0, 0};
   int16_t lastEncoderCounts[3] = {0, 0, 0};
   uint8_t encoderPhase[3] = {0, 0, 0};  // position on the Gray cycle 00, 10, 11, 01
   bool hasEncoderCounts = false;
   uint8_t txPacketId = 0;
   uint32_t lastStatusMs = 0;
-  protocol::ControlCommand pendingCommand = {0, 0, 0, 0, 0, 0};
-  bool hasPendingCommand = false;
+  kernel::SpscRing<protocol::ControlCommand, kControlCommandQueue> pendingCommands;
 };
 
 State& state() {
@@ -148,10 +148,12 @@ void deliver(const protocol::Frame& frame, uint32_t nowMs) {
       applyRadioPacket(m.radioRxStart, s.receiver.packetBytes());
       break;
     case protocol::MessageKind::ControlCommand:
-      s.pendingCommand = m.controlCommand;
-      s.hasPendingCommand = true;
       if (s.counters.controlCommandsIn < 0xFFFFU) {
         ++s.counters.controlCommandsIn;
+      }
+      if (!s.pendingCommands.push(m.controlCommand) &&
+          s.counters.controlCommandsDropped < 0xFFFFU) {
+        ++s.counters.controlCommandsDropped;
       }
       break;
     default:
@@ -241,13 +243,7 @@ uint8_t collect(protocol::Frame* out, uint8_t capacity, uint32_t nowMs) {
 }
 
 bool takeControlCommand(protocol::ControlCommand& command) {
-  State& s = state();
-  if (!s.hasPendingCommand) {
-    return false;
-  }
-  command = s.pendingCommand;
-  s.hasPendingCommand = false;
-  return true;
+  return state().pendingCommands.pop(command);
 }
 
 const protocol::ErrorCounters& errors() { return state().receiver.errors(); }

@@ -20,7 +20,8 @@ struct LinkCounters {
   uint16_t radioPacketsIn;       ///< packets put into the CC1200's RX FIFO
   uint16_t radioPacketsRefused;  ///< the chip could not take one (not in RX, FIFO full)
   uint16_t radioPacketsOut;
-  uint16_t controlCommandsIn;  ///< ControlCommand frames accepted (saturates)
+  uint16_t controlCommandsIn;       ///< ControlCommand frames accepted (saturates)
+  uint16_t controlCommandsDropped;  ///< accepted but lost: the queue was full (saturates)
 };
 
 /// Takes one frame from the rig at `nowMs` of simulated time. Bad frames are rejected and
@@ -32,10 +33,12 @@ void deliver(const hil::protocol::Frame& frame, uint32_t nowMs);
 /// status. The TickAck for `nowMs` comes last. Returns the number written.
 uint8_t collect(hil::protocol::Frame* out, uint8_t capacity, uint32_t nowMs);
 
-/// Takes the latest ControlCommand the rig sent: true and `command` filled once per new
-/// command, false (and `command` untouched) when none arrived since the last call. A newer
-/// command replaces one not taken yet. Does not block; not for ISRs (the link runs in the
-/// rig's clock callback, outside the firmware's interrupts).
+/// Takes the oldest ControlCommand the rig sent and the firmware has not taken: true and
+/// `command` filled, false (and `command` untouched) when none waits. Commands wait in order
+/// (kControlCommandQueue of them: the app takes one per control step, and a rig may send two
+/// in one step); one beyond is dropped and counted, never lost silently. Does not block; not
+/// for ISRs (the link runs in the rig's clock callback, outside the firmware's interrupts).
+constexpr uint8_t kControlCommandQueue = 4;
 bool takeControlCommand(hil::protocol::ControlCommand& command);
 
 /// Frames the link rejected, by kind.

@@ -59,22 +59,24 @@ template <uint8_t kWheels>
 class EncoderSpeeds {
  public:
   /// @param countsPerWheelRev counts per wheel revolution, > 0 (see the board)
-  explicit EncoderSpeeds(float countsPerWheelRev)
-      : radPerCount_(6.2831853f / countsPerWheelRev), radUsPerCountS_(radPerCount_ * 1.0e6f) {}
+  /// @param clockHz rate of the free-running 32-bit clock update() is given, e.g. the kernel's
+  ///        cycle counter (kernel::port::kCyclesPerSecond)
+  EncoderSpeeds(float countsPerWheelRev, float clockHz)
+      : radPerCount_(6.2831853f / countsPerWheelRev), radTicksPerCountS_(radPerCount_ * clockHz) {}
 
-  /// Takes the counts read at `nowUs` (a free-running microsecond clock) and writes each wheel's
-  /// speed in rad/s over the interval since the previous call (0 for the first call). Unsigned
-  /// time differences survive the clock wrapping.
-  void update(const int32_t counts[kWheels], uint32_t nowUs, float speedsRadPerS[kWheels]) {
+  /// Takes the counts read at `now` (the clock's 32-bit count) and writes each wheel's speed in
+  /// rad/s over the interval since the previous call (0 for the first call). The unsigned
+  /// difference survives the clock wrapping, as long as calls are less than 2^32 ticks apart.
+  void update(const int32_t counts[kWheels], uint32_t now, float speedsRadPerS[kWheels]) {
     float radPerCount = 0.0f;  // per count over this interval, rad/s
-    if (hasSample_ && nowUs != lastUs_) {
-      radPerCount = radUsPerCountS_ / static_cast<float>(nowUs - lastUs_);
+    if (hasSample_ && now != lastTicks_) {
+      radPerCount = radTicksPerCountS_ / static_cast<float>(now - lastTicks_);
     }
     for (uint8_t i = 0; i < kWheels; ++i) {
       speedsRadPerS[i] = static_cast<float>(counts[i] - lastCount_[i]) * radPerCount;
       lastCount_[i] = counts[i];
     }
-    lastUs_ = nowUs;
+    lastTicks_ = now;
     hasSample_ = true;
   }
 
@@ -85,9 +87,9 @@ class EncoderSpeeds {
 
  private:
   float radPerCount_;
-  float radUsPerCountS_;  // radPerCount_ * 1e6
+  float radTicksPerCountS_;  // radPerCount_ * clockHz
   int32_t lastCount_[kWheels] = {};
-  uint32_t lastUs_ = 0;
+  uint32_t lastTicks_ = 0;
   bool hasSample_ = false;
 };
 

@@ -364,6 +364,7 @@ std::string report(const Options& options, const sim::Scenario& scenario, uint64
   j << "    \"encoder_edges\": " << firmwareLink.encoderEdges << ",\n";
   j << "    \"control_commands_sent\": " << link.controlCommandsToFirmware << ",\n";
   j << "    \"control_commands_to_firmware\": " << firmwareLink.controlCommandsIn << ",\n";
+  j << "    \"control_commands_dropped\": " << firmwareLink.controlCommandsDropped << ",\n";
   j << "    \"beacons_sent\": " << run.advertiser->beaconsSent() << "\n";
   j << "  },\n";
   j << controlReport(truth);
@@ -454,6 +455,10 @@ int main(int argc, char** argv) {
   }
   if (run.link->errors().total() != 0 || board::link::errors().total() != 0) {
     failures.push_back("protocol errors on the link");
+  }
+  if (board::link::counters().controlCommandsDropped != 0) {
+    failures.push_back(std::to_string(board::link::counters().controlCommandsDropped) +
+                       " motion commands dropped by the firmware's link (its queue was full)");
   }
   if (world.groundTruth().jammed) {
     failures.push_back("the robot jammed");

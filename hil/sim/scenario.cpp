@@ -141,6 +141,13 @@ ControlSpec readControl(const YamlFields& f, const YAML::Node& root) {
       spec.commands.push_back(c);
       continue;
     }
+    // Commands go in list order: a timed one after one placed by position would wait for the
+    // place and then go in the same moment, whatever its time said.
+    if (!spec.commands.empty() && spec.commands.back().atRouteM) {
+      f.fail(commands[i]["atS"], commands[i], YamlFields::join(path, "atS"),
+             "a timed command after one placed by position (atRouteM): place it by position "
+             "too");
+    }
     if (lastTimedAtS && c.atS <= *lastTimedAtS) {
       f.fail(commands[i]["atS"], commands[i], YamlFields::join(path, "atS"),
              "commands must be in strictly ascending atS order");

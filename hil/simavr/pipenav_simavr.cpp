@@ -321,7 +321,7 @@ int main(int argc, char** argv) {
     } else if (arg == "--encoders" && i + 1 < argc) {
       char* end = nullptr;
       encoderEdgesPerSecond = std::strtod(argv[++i], &end);
-      if (*end != '\0' || std::fabs(encoderEdgesPerSecond) > 100000.0) {
+      if (*end != '\0' || !(std::fabs(encoderEdgesPerSecond) <= 100000.0)) {  // NaN too
         usage("--encoders needs edges per second per wheel, -100000..100000 (0 = none)");
       }
     } else if (arg == "--profile-from" && i + 1 < argc) {

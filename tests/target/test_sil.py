@@ -281,3 +281,39 @@ def test_a_turn_placed_by_position_goes_when_the_robot_gets_there(tmp_path):
     before = [m for t, m in rows if t < sent_s - 1e-9]
     after = [m for t, m in rows if t >= sent_s - 1e-9]
     assert before[-1] < 2.0 <= after[0] + 1e-9, (before[-1], after[0])
+
+
+def _turns_at_the_bend(tmp_path: Path, count: int) -> Path:
+    """turn-bend90 with `count` turn commands all placed at the bend (route distance 2.0 m)."""
+    text = (SCENARIOS / "turn-bend90.yaml").read_text()
+    turn = next(line for line in text.splitlines() if "atRouteM" in line)
+    follow = text.splitlines()[text.splitlines().index(turn) + 1]
+    extra = "\n".join([turn, follow] * (count - 1))
+    scenario = tmp_path / f"turns-{count}.yaml"
+    scenario.write_text(text.replace(f"{turn}\n{follow}", f"{turn}\n{follow}\n{extra}"))
+    return scenario
+
+
+def test_commands_due_in_one_control_step_all_reach_the_firmware_in_order(tmp_path):
+    """Two turn commands fall due in the same millisecond: the firmware's link queues them and
+    the controller takes both (the second restarts the turn), none is replaced unseen."""
+    report = run_report(tmp_path, str(_turns_at_the_bend(tmp_path, 2)))
+    assert report["result"] == "pass", report["failures"]
+    link = report["link"]
+    assert link["control_commands_sent"] == 3 and link["control_commands_to_firmware"] == 3
+    assert link["control_commands_dropped"] == 0
+    sent = [c["sent_at_s"] for c in report["control"]["commands"]]
+    assert sent[1] == sent[2] is not None
+    turns = report["control"]["turns"]
+    assert len(turns) == 1 and turns[0]["outcome"] == "succeeded", turns
+
+
+def test_commands_beyond_the_links_queue_fail_the_run_by_name(tmp_path):
+    """Five at once: the link holds four, the fifth is dropped, counted and fails the run."""
+    scenario = _turns_at_the_bend(tmp_path, 5)
+    report_path = tmp_path / "report.json"
+    proc = run_sil(str(scenario), "--json", str(report_path), "--console", "/dev/null")
+    assert proc.returncode == 1
+    assert "1 motion commands dropped by the firmware's link" in proc.stderr, proc.stderr
+    report = json.loads(report_path.read_text())
+    assert report["link"]["control_commands_dropped"] == 1

@@ -123,6 +123,7 @@ class AttitudeObserver {
   /// While `held`, the accelerometer's pitch is not fused (gyro only): for a turn that changes
   /// the pipe's inclination, whose pitch the accelerometer reads against the old pipe's.
   void holdPitch(bool held) { pitchHeld_ = held; }
+  bool pitchHeld() const { return pitchHeld_; }
   /// Inclination of the pipe in the observable plane that the turns so far added, rad.
   Real pipePitchRad() const { return pipePitchRad_; }
 

@@ -18,7 +18,12 @@ bool active(MotionPhase phase) { return phase != MotionPhase::Idle; }
 }  // namespace
 
 MotionController::MotionController(const MotionControllerConfig& config)
-    : config_(config), observer_(config.observer), contactRadiusM_(config.contactRadiusM) {
+    : config_(config),
+      observer_(config.observer),
+      contactRadiusM_(config.contactRadiusM),
+      turnRadiusM_(config.turnRadiusM),
+      nextContactRadiusM_(config.contactRadiusM),
+      nextTurnRadiusM_(config.turnRadiusM) {
   for (uint8_t i = 0; i < 3; ++i) {
     pid_[i].configure(config.pid, 0.005f);
   }
@@ -26,8 +31,11 @@ MotionController::MotionController(const MotionControllerConfig& config)
 }
 
 void MotionController::setTurnGeometry(float contactRadiusM, float turnRadiusM) {
-  contactRadiusM_ = contactRadiusM;
-  config_.turnRadiusM = turnRadiusM;
+  nextContactRadiusM_ = contactRadiusM;
+  nextTurnRadiusM_ = turnRadiusM;
+}
+
+void MotionController::updateWheelPerRate() {
   wheelPerRateZ_ = contactRadiusM_ * inverseWheelRadiusPerM_;
   wheelPerRateY_ = kSqrt3Over2 * wheelPerRateZ_;
 }
@@ -54,7 +62,7 @@ void MotionController::setPeriod(float periodS) {
   turnRateSlewPerStep_ = config_.turnRateSlewRadPerS2 * periodS;
   turnAxisYPerStep_ = turnAxisY_ * periodS;
   turnAxisZPerStep_ = turnAxisZ_ * periodS;
-  setTurnGeometry(contactRadiusM_, config_.turnRadiusM);
+  updateWheelPerRate();
 }
 
 ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
@@ -70,7 +78,8 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
       !active(phase_) || (observer_.slotRun() == kBatterySlot && blendStepsLeft_ == 0));
 
   const MotionPhase commanded = in.command.phase;
-  if (commanded != commandPhase_) {
+  if (commanded != commandPhase_ || commandIsNew_) {
+    commandIsNew_ = false;
     commandPhase_ = commanded;
     turnComplete_ = false;
     if (commanded == MotionPhase::Idle) {
@@ -95,8 +104,10 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
     stepActive(in, out);
   }
   if (fault_ != ControlFault::None || phase_ == MotionPhase::Idle) {
-    // Idle, a latched fault, or one raised in this step: duty 0, bridges off.
+    // Idle, a latched fault, or one raised in this step: duty 0, bridges off, and the
+    // observer's pitch back from a turn's hold (a fault latches until the command is Idle).
     phase_ = MotionPhase::Idle;
+    observer_.holdPitch(false);
     for (uint8_t i = 0; i < 3; ++i) {
       out.duty[i] = 0.0f;
       lastDuty_[i] = 0.0f;
@@ -210,7 +221,7 @@ inline void MotionController::stepStraight(ControlOutputs& out) {
 }
 
 void MotionController::enter(MotionPhase phase, const ControlInputs& in) {
-  observer_.holdPitch(false);  // a turn that ends otherwise than complete gives it back too
+  observer_.holdPitch(false);  // a turn left for another phase gives the pitch back
   const bool wasActive = active(phase_);
   if (!active(phase)) {
     phase_ = phase;
@@ -286,7 +297,10 @@ void MotionController::startTurn(const MotionCommand& command) {
   // so the pitch is held to the gyro until the turn is over.
   const float pitchPart = turnAxisZ_ * sinRoll - turnAxisY_ * cosRoll;
   observer_.holdPitch(!absBelow(pitchPart, 0.5f));
-  turnInverseRadiusPerM_ = 1.0f / config_.turnRadiusM;
+  contactRadiusM_ = nextContactRadiusM_;
+  turnRadiusM_ = nextTurnRadiusM_;
+  updateWheelPerRate();
+  turnInverseRadiusPerM_ = 1.0f / turnRadiusM_;
   turnStartDistanceM_ = observer_.distanceM();
   turnRotationRad_ = 0.0f;
   turnPlannedRad_ = 0.0f;
@@ -299,7 +313,7 @@ void MotionController::startTurn(const MotionCommand& command) {
     speedMps = config_.turnSpeedMps;
   }
   targetSpeedMps_ = command.speedMps < 0.0f ? -speedMps : speedMps;
-  turnTimeoutS_ = 2.0f * turnAngleRad_ * config_.turnRadiusM / speedMps + config_.turnTimeMarginS;
+  turnTimeoutS_ = 2.0f * turnAngleRad_ * turnRadiusM_ / speedMps + config_.turnTimeMarginS;
   turnTimeoutSteps_ = static_cast<uint32_t>(turnTimeoutS_ / periodS_);
 }
 

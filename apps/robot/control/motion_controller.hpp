@@ -67,8 +67,13 @@ class MotionController {
   explicit MotionController(const MotionControllerConfig& config = MotionControllerConfig());
 
   /// Sets the fitting geometry for the next turn: the pipe's contact radius (D/2) and the
-  /// centreline radius of the fitting (e.g. 1.5 D for a bend, 0.75 D for a tee branch), m.
+  /// centreline radius of the fitting (e.g. 1.5 D for a bend, 0.75 D for a tee branch), m. A
+  /// turn under way keeps the geometry it started with.
   void setTurnGeometry(float contactRadiusM, float turnRadiusM);
+  /// The command of the next step is a new one even if its phase is the one running (a second
+  /// turn after a completed one, a repeated turn command): its phase is entered afresh, so a
+  /// Turn starts the turn generator again. Without it only a change of phase does.
+  void commandIsNew() { commandIsNew_ = true; }
 
   /// One control step; `dtS` is the time since the previous step (nominal 0.005 s).
   ControlOutputs step(const ControlInputs& in, float dtS);
@@ -88,6 +93,7 @@ class MotionController {
 
  private:
   void setPeriod(float periodS);
+  void updateWheelPerRate();
   void enter(MotionPhase phase, const ControlInputs& in);
   void handOverToStraight();
   Real feedforwardScale();
@@ -110,7 +116,11 @@ class MotionController {
   Real proportionalPerMps_ = 0.0f;  // kp / r_w
   Real integralStepPerMps_ = 0.0f;  // ki dt / r_w
   Real feedforwardPerMpsN_ = 0.0f;  // feed-forward V/(rad/s) * 2.358 N/V / r_w
-  Real contactRadiusM_ = 0.0f;
+  Real contactRadiusM_ = 0.0f;      // of the turn under way (or the last one)
+  Real turnRadiusM_ = 0.0f;
+  Real nextContactRadiusM_ = 0.0f;  // for the next turn (setTurnGeometry)
+  Real nextTurnRadiusM_ = 0.0f;
+  bool commandIsNew_ = false;
 
   MotionPhase commandPhase_ = MotionPhase::Idle;  // the command's phase at the previous step
   MotionPhase phase_ = MotionPhase::Idle;

@@ -47,7 +47,7 @@ Real WheelPid::update(const PidErrorTerms& terms, Real measuredRadPerS, Real fee
   const Duty duty =
       updateDuty(toDuty(base), toDuty(terms.integralStepDuty), signOf(terms.errorRadPerS));
   if (saturated_) {
-    return duty > 0 ? gains_.outputMaxDuty : gains_.outputMinDuty;
+    return duty == maxDuty_ ? gains_.outputMaxDuty : gains_.outputMinDuty;
   }
   return dutyToReal(duty);
 }

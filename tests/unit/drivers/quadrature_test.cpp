@@ -51,7 +51,7 @@ TEST(QuadratureDecoderTest, RepeatedLevelsWithoutChangeDoNotCount) {
 
 TEST(EncoderSpeedsTest, ComputesEachWheelsSpeedFromCountsOverTheCommonInterval) {
   // 64 CPR x 4 edges x 30:1 gearbox = 7680 counts per wheel revolution.
-  drivers::EncoderSpeeds<3> speeds(7680.0f);
+  drivers::EncoderSpeeds<3> speeds(7680.0f, 1.0e6f);  // a microsecond clock
   float radPerS[3] = {-1.0f, -1.0f, -1.0f};
   const int32_t start[3] = {0, 100, -50};
   speeds.update(start, 1000000, radPerS);
@@ -70,14 +70,15 @@ TEST(EncoderSpeedsTest, ComputesEachWheelsSpeedFromCountsOverTheCommonInterval) 
   EXPECT_FLOAT_EQ(radPerS[0], 0.0f) << "no interval: no speed, not a division by zero";
 }
 
-TEST(EncoderSpeedsTest, SurvivesTheMicrosecondClockWrapping) {
-  drivers::EncoderSpeeds<1> speed(100.0f);
+TEST(EncoderSpeedsTest, SurvivesTheCycleCounterWrapping) {
+  // The kernel's 32-bit cycle counter at 16 MHz wraps every 268 s; 5 ms is 80000 cycles.
+  drivers::EncoderSpeeds<1> speed(100.0f, 16.0e6f);
   float radPerS[1] = {0.0f};
   const int32_t first[1] = {0};
   const int32_t second[1] = {10};
   speed.update(first, 0xFFFFFF00U, radPerS);
-  speed.update(second, 0xFFFFFF00U + 100000U, radPerS);
-  EXPECT_NEAR(radPerS[0], 10.0f / 100.0f * 6.2831853f / 0.1f, 1e-3f);
+  speed.update(second, 0xFFFFFF00U + 80000U, radPerS);
+  EXPECT_NEAR(radPerS[0], 10.0f / 100.0f * 6.2831853f / 0.005f, 0.05f);
 }
 
 TEST(QuadratureEncoderTest, ShellReadsThePinsInTheIsr) {

@@ -44,17 +44,22 @@ TEST(MotionCommandFrameTest, AZeroFieldKeepsTheGeometryInForce) {
   EXPECT_FLOAT_EQ(command.speedMps, 0.2f);
   EXPECT_FLOAT_EQ(geometry.pipeDiameterM, kBootTurnGeometry.pipeDiameterM);
   EXPECT_FLOAT_EQ(geometry.turnRadiusDiameters, kBootTurnGeometry.turnRadiusDiameters);
-  ASSERT_TRUE(takeControlCommandFrame(turnFrame(559, 0), command, geometry));
+  hil::protocol::ControlCommand hold = {};
+  hold.phase = 2;
+  hold.pipeDiameterMm = 559;  // the pipe the robot is in now, without a fitting
+  ASSERT_TRUE(takeControlCommandFrame(hold, command, geometry));
   EXPECT_FLOAT_EQ(geometry.pipeDiameterM, 0.559f);
   EXPECT_FLOAT_EQ(geometry.turnRadiusDiameters, 1.5f) << "the radius in D stays";
 }
 
+// An impossible geometry, or a turn without its fitting's, refuses the whole command.
 TEST(MotionCommandFrameTest, AnImpossibleGeometryRefusesTheWholeCommand) {
   MotionCommand command = {MotionPhase::TrackSpeed, 0.3f, 0.0f, 0.0f};
   TurnGeometry geometry = kBootTurnGeometry;
   for (const hil::protocol::ControlCommand& bad :
        {turnFrame(199, 12), turnFrame(601, 12), turnFrame(1023, 12), turnFrame(1, 12),
-        turnFrame(356, 3), turnFrame(356, 1)}) {
+        turnFrame(356, 3), turnFrame(356, 1), turnFrame(0, 12), turnFrame(356, 0),
+        turnFrame(0, 0)}) {
     EXPECT_FALSE(takeControlCommandFrame(bad, command, geometry))
         << bad.pipeDiameterMm << " mm, " << int{bad.turnRadiusEighthD} << "/8 D";
     EXPECT_EQ(command.phase, MotionPhase::TrackSpeed) << "the previous command stays";

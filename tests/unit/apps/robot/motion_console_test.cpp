@@ -13,6 +13,7 @@ struct Outcome {
   std::string reply;
   robot::MotionCommand command;
   robot::TurnGeometry geometry;
+  bool taken;  // runConsoleCommand said a new command was taken
 };
 
 // The line as the console service hands it over: a writable copy.
@@ -22,9 +23,9 @@ Outcome runLine(const std::string& text,
   char storage[161];
   common::TextBuffer reply(storage, sizeof storage);
   robot::TurnGeometry geometry = robot::kBootTurnGeometry;
-  robot::runConsoleCommand(&line[0], start, geometry, reply);
+  const bool taken = robot::runConsoleCommand(&line[0], start, geometry, reply);
   EXPECT_FALSE(reply.hasOverflowed()) << text;
-  return {reply.text(), start, geometry};
+  return {reply.text(), start, geometry, taken};
 }
 
 TEST(MotionConsoleTest, TrackSetsPhaseOneAndTheSpeed) {
@@ -32,6 +33,7 @@ TEST(MotionConsoleTest, TrackSetsPhaseOneAndTheSpeed) {
   EXPECT_EQ(o.reply, "ok motion phase=1 speed_mps=0.200");
   EXPECT_EQ(o.command.phase, robot::MotionPhase::TrackSpeed);
   EXPECT_FLOAT_EQ(o.command.speedMps, 0.2f);
+  EXPECT_TRUE(o.taken);
   EXPECT_EQ(runLine("motion track -1.5").reply, "ok motion phase=1 speed_mps=-1.500");
 }
 
@@ -52,8 +54,10 @@ TEST(MotionConsoleTest, HoldIdleAndTurn) {
   EXPECT_NEAR(turn.command.turnAzimuthRad, -0.7853982f, 1e-6f);
   EXPECT_FLOAT_EQ(turn.geometry.pipeDiameterM, 0.229f);
   EXPECT_FLOAT_EQ(turn.geometry.turnRadiusDiameters, 0.75f);
-  EXPECT_EQ(runLine("motion", tracking).reply, "ok motion phase=1 speed_mps=0.300")
+  const Outcome query = runLine("motion", tracking);
+  EXPECT_EQ(query.reply, "ok motion phase=1 speed_mps=0.300")
       << "a bare 'motion' reports the command in force";
+  EXPECT_FALSE(query.taken) << "and is not a new command";
 }
 
 TEST(MotionConsoleTest, MalformedLinesAreRejectedAndLeaveTheCommandInForce) {
@@ -90,6 +94,7 @@ TEST(MotionConsoleTest, MalformedLinesAreRejectedAndLeaveTheCommandInForce) {
     EXPECT_EQ(o.command.phase, robot::MotionPhase::TrackSpeed) << c.line;
     EXPECT_EQ(o.command.speedMps, 0.3f) << c.line;
     EXPECT_EQ(o.geometry.pipeDiameterM, robot::kBootTurnGeometry.pipeDiameterM) << c.line;
+    EXPECT_FALSE(o.taken) << c.line;
   }
 }
 

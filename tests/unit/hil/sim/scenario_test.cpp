@@ -264,7 +264,8 @@ TEST(SimScenarioControlTest, ATurnPlacedByPositionNeedsTheWindowsEnd) {
     - {atS: 0, phase: trackSpeed, speedMps: 0.15}
     - {atRouteM: 2.0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 90, pipeDiameterIn: 14,
        turnRadiusDiameters: 1.5}
-    - {atS: 30, phase: idle}
+    - {atRouteM: 6.0, phase: turn, turnAngleDeg: 45, turnAzimuthDeg: 0, pipeDiameterIn: 14,
+       turnRadiusDiameters: 1.5}
   metrics: {steadyStateFromS: 5, steadyStateToS: 10}
 )");
   ASSERT_TRUE(sc.control.has_value());
@@ -273,7 +274,8 @@ TEST(SimScenarioControlTest, ATurnPlacedByPositionNeedsTheWindowsEnd) {
   EXPECT_FALSE(spec.commands[0].atRouteM.has_value());
   ASSERT_TRUE(spec.commands[1].atRouteM.has_value());
   EXPECT_DOUBLE_EQ(*spec.commands[1].atRouteM, 2.0);
-  EXPECT_FALSE(spec.commands[2].atRouteM.has_value());
+  ASSERT_TRUE(spec.commands[2].atRouteM.has_value());
+  EXPECT_DOUBLE_EQ(*spec.commands[2].atRouteM, 6.0);
   EXPECT_EQ(spec.steadyStateToS, 10.0);
 }
 
@@ -366,6 +368,11 @@ INSTANTIATE_TEST_SUITE_P(
                       "    - {atRouteM: 1, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
                       "       pipeDiameterIn: 14, turnRadiusDiameters: 1.5}\n",
                       11, "control", "needs metrics.steadyStateToS"},
+        BrokenControl{"control:\n  commands:\n"
+                      "    - {atRouteM: 1, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
+                      "       pipeDiameterIn: 14, turnRadiusDiameters: 1.5}\n"
+                      "    - {atS: 30, phase: idle}\n",
+                      14, "control.commands[1].atS", "place it by position too"},
         BrokenControl{"control:\n  commands:\n    - {atS: 0, phase: trackSpeed, speedMps: 0.1}\n"
                       "    - {atRouteM: 1, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
                       "       pipeDiameterIn: 14, turnRadiusDiameters: 1.5}\n"

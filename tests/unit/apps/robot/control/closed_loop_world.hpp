@@ -57,7 +57,7 @@ class WorldSensors {
  private:
   static constexpr float kAccelPerLsb = 2.0f * 9.80665f / 32768.0f;
   static constexpr float kGyroPerLsb = 250.0f * 3.14159265f / 180.0f / 32768.0f;
-  drivers::EncoderSpeeds<3> encoders_{1216.0f};
+  drivers::EncoderSpeeds<3> encoders_{1216.0f, 1.0e6f};  // over the microsecond clock above
 };
 
 }  // namespace closedloop

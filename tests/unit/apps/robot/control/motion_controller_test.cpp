@@ -254,6 +254,61 @@ TEST(MotionControllerTest, TurnThatCannotCompleteFaultsAfterItsBoundAndIdleClear
   EXPECT_TRUE(out.armBridges);
 }
 
+// A turn up (azimuth 0 with wheel 1 on top: about the transverse axis) holds the observer's
+// pitch to the gyro; however the turn ends, the accelerometer is fused again: completed (the
+// synthetic test above), left for another phase, or faulted while the command stays Turn.
+TEST(MotionControllerTest, ATurnUpHoldsThePitchUntilItEndsAnyWay) {
+  {
+    MotionController c;
+    ControlInputs in = rollingInto(c, MotionCommand{MotionPhase::Turn, 0.15f, 0.25f * kPi, 0.0f});
+    c.step(in, kDt);
+    EXPECT_TRUE(c.observer().pitchHeld());
+    in.command.phase = MotionPhase::TrackSpeed;
+    c.step(in, kDt);
+    EXPECT_FALSE(c.observer().pitchHeld()) << "left for phase 1";
+  }
+  {
+    MotionController c;
+    ControlInputs in = rollingInto(c, MotionCommand{MotionPhase::Turn, 0.15f, 0.25f * kPi, 0.0f});
+    ControlOutputs out = c.step(in, kDt);
+    for (int k = 0; k < 10000 && out.fault == ControlFault::None; ++k) {
+      out = c.step(in, kDt);  // no rotation: the turn times out
+    }
+    ASSERT_EQ(out.fault, ControlFault::TurnTimeout);
+    EXPECT_FALSE(c.observer().pitchHeld()) << "faulted, the command still Turn";
+  }
+  {
+    MotionController c;  // a horizontal turn (left, wheel 1 on top) keeps the fusion
+    ControlInputs in =
+        rollingInto(c, MotionCommand{MotionPhase::Turn, 0.15f, 0.25f * kPi, -0.5f * kPi});
+    c.step(in, kDt);
+    EXPECT_FALSE(c.observer().pitchHeld());
+  }
+}
+
+// The geometry of a fitting applies from the next turn; a new command with the phase running
+// (commandIsNew) starts the turn generator again, with the new geometry.
+TEST(MotionControllerTest, ANewTurnCommandRestartsTheTurnOnTheNextFittingsGeometry) {
+  MotionController c;
+  ControlInputs in =
+      rollingInto(c, MotionCommand{MotionPhase::Turn, 0.15f, 0.5f * kPi, -0.5f * kPi});
+  for (int k = 0; k < 100; ++k) {
+    c.step(in, kDt);
+  }
+  const float bend14 = 2.0f * 0.5f * kPi * 0.5334f / 0.15f + 3.0f;
+  EXPECT_NEAR(c.turnTimeoutS(), bend14, 1e-3f);
+  EXPECT_NEAR(c.turnElapsedS(), 100 * kDt, 1e-4f);
+  c.setTurnGeometry(0.1143f, 0.1715f);  // a 9-in tee branch
+  c.step(in, kDt);
+  EXPECT_NEAR(c.turnTimeoutS(), bend14, 1e-3f) << "the turn under way keeps its geometry";
+  EXPECT_NEAR(c.turnElapsedS(), 101 * kDt, 1e-4f) << "the same command does not restart it";
+  c.commandIsNew();
+  const ControlOutputs out = c.step(in, kDt);
+  EXPECT_EQ(out.phase, MotionPhase::Turn);
+  EXPECT_NEAR(c.turnElapsedS(), kDt, 1e-4f) << "restarted";
+  EXPECT_NEAR(c.turnTimeoutS(), 2.0f * 0.5f * kPi * 0.1715f / 0.15f + 3.0f, 1e-3f);
+}
+
 TEST(MotionControllerTest, LosingTheImuDuringATurnFaults) {
   MotionController c;
   ControlInputs in = restingInputs();
