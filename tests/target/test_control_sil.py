@@ -16,6 +16,11 @@ from conftest import ROOT
 
 SIL = ROOT / "hil" / "pipenav-sil"
 
+# The first move waits for the gyro's start-up calibration (bridges off, at most 2 s; 1.3..1.8 s
+# in these runs, the body's drop into its sag included: docs/control.md "Gyro bias"): every
+# settle time from the command at 0 s includes it.
+CALIBRATION_WAIT_S = 2.0
+
 # (scenario, Vd m/s) — Table III iterations 1..4.
 TABLE3 = [("table3-1", 0.10), ("table3-2", 0.20), ("table3-3", 0.30), ("table3-4", 0.35)]
 
@@ -57,7 +62,8 @@ def test_table3_iteration_tracks_speed_and_holds_attitude(tmp_path, scenario, sp
     assert control["speed_setpoint_mps"] == pytest.approx(speed_mps)
     # Measured: RMS <= 0.0006 m/s, settling 0.5..1.7 s, bands <= 0.31 deg.
     assert control["speed_rms_error_mps"] < 0.003
-    assert control["speed_settle_s"] is not None and control["speed_settle_s"] < 3.0
+    assert control["speed_settle_s"] is not None
+    assert control["speed_settle_s"] < 3.0 + CALIBRATION_WAIT_S
     assert control["phi_band_deg"] < 1.0, "steady-state half-band within the +-1 deg aim"
     assert control["psi_band_deg"] < 1.0
     truth = report["ground_truth"]
@@ -76,7 +82,8 @@ def test_phase1_beyond_table3(tmp_path, scenario, speed_mps, settle_s, final_til
     assert report["result"] == "pass", report["failures"]
     control = report["control"]
     assert control["speed_rms_error_mps"] < 0.003
-    assert control["speed_settle_s"] is not None and control["speed_settle_s"] < settle_s
+    assert control["speed_settle_s"] is not None
+    assert control["speed_settle_s"] < settle_s + CALIBRATION_WAIT_S
     assert control["phi_band_deg"] < 1.0 and control["psi_band_deg"] < 1.0
     truth = report["ground_truth"]
     assert truth["speed_mps"] == pytest.approx(speed_mps, abs=0.01)

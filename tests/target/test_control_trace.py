@@ -16,7 +16,7 @@ import pytest
 
 from conftest import BUILD, _require
 
-STEPS = 400  # 2 s at 200 Hz: the Idle -> TrackSpeed hand-over and the settling of the tilt
+STEPS = 800  # 4 s at 200 Hz: the gyro calibration (1.3 s), the hand-over and the tilt settling
 # Both sides run the same C++ in IEEE binary32; they differ in the compiler (g++ on x86-64 SSE
 # against avr-gcc 5.4's soft float, which rounds some operations differently) and in libm
 # (sqrt, atan2, sin, cos: an ulp or so apart). Such differences are ~1e-7 relative per step; the
@@ -25,11 +25,11 @@ STEPS = 400  # 2 s at 200 Hz: the Idle -> TrackSpeed hand-over and the settling 
 # computed something different (a 16-bit int, a double, a branch taken differently).
 DUTY_TOLERANCE = 1e-3
 # The product arithmetic (float multiplies, Q5.26 fixed-point sums and integrators) against the
-# same sources in double, replaying the same inputs. Measured: 2.9e-6 (400 steps, largest in the
-# 0.2-s hand-over, whose blend weight is a 16-bit fraction) and 1.9e-6 (2000 steps); outside the
-# hand-over about 1e-6. The bound leaves a factor of 2.7 and still catches the ramp step rounded
-# to the resolution (9.5e-6, measured); a 16-bit integrator or a truncating conversion gives 1e-4
-# and more.
+# same sources in double, replaying the same inputs. Measured: 8.7e-7 (800 steps) and 9.7e-7
+# (2000 steps); 2.9e-6 before the gyro calibration moved the hand-over (its blend weight is a
+# 16-bit fraction) to another input. The bound still catches the ramp step rounded to the
+# resolution (9.5e-6, measured); a 16-bit integrator or a truncating conversion gives 1e-4 and
+# more.
 REFERENCE_TOLERANCE = 8e-6
 # simavr passes 500-kbaud bytes at about 41 us each: a 59-byte frame per 2.6 ms (measured).
 SECONDS_PER_STEP = 0.0035
@@ -131,7 +131,7 @@ def _as_float32(value: float) -> float:
 @pytest.mark.parametrize(
     "steps, speed, phi, psi",
     [(STEPS, 0.2, -13.0, -11.0), (2000, 0.35, -3.0, 3.0)],
-    ids=["table3-2-400-steps", "table3-4-2000-steps"],
+    ids=["table3-2-800-steps", "table3-4-2000-steps"],
 )
 def test_duties_agree_with_the_double_precision_reference(tmp_path, steps, speed, phi, psi):
     trace = _read_trace(_record(tmp_path / "trace.bin", steps, speed, phi, psi))

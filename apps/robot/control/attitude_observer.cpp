@@ -18,6 +18,16 @@ constexpr float kStoppedRadPerS = 0.3f;       // wheel speed below one count per
 constexpr float kSpeedFilterS = 0.04f;        // low-pass of the speed before differencing
 constexpr float kInverseSpeedFilterPerS = 1.0f / kSpeedFilterS;
 constexpr float kBiasFilterS = 4.0f;
+/// In straight pipe the true tilt rates average to zero (the tilt is held bounded), so the mean
+/// gyro reading is its bias; the long filter keeps a slow tilt change (1 deg over the filter)
+/// below 0.02 deg/s of bias error.
+constexpr float kMotionBiasFilterS = 60.0f;
+constexpr float kInverseBiasCalibrationSlots =
+    1.0f / static_cast<float>(AttitudeObserver::kBiasCalibrationSlots);
+/// The calibration's two half means may differ by 0.002 rad/s (0.11 deg/s, 8 sigma of the
+/// MPU-6050's noise over 16 samples at the 44-Hz DLPF): more is the body still moving.
+constexpr float kBiasHalfAgreementSum =
+    0.002f * static_cast<float>(AttitudeObserver::kBiasCalibrationSlots / 2);
 constexpr float kMinGravityNorm2 = 24.0f;  // (4.9 m/s^2)^2: half of g is not gravity
 /// cos 60 deg: in a pipe within 30 deg of vertical the accelerometer's pitch is not fused.
 constexpr float kMinObservedInclinationCos = 0.5f;
@@ -56,6 +66,7 @@ void AttitudeObserver::setPeriod(float periodS) {
   yawLeak_ = slotPeriodS_ / config_.yawLeakS;
   rollGain_ = slotPeriodS_ / config_.rollFilterS;
   biasGain_ = slotPeriodS_ / kBiasFilterS;
+  motionBiasGain_ = slotPeriodS_ / kMotionBiasFilterS;
   speedGain_ = slotPeriodS_ / kSpeedFilterS;
   const Real inverseWheelRadius = 1.0f / config_.wheelRadiusM;
   slipThresholdRadPerS_ = config_.slipThresholdMps * inverseWheelRadius;
@@ -188,9 +199,8 @@ void AttitudeObserver::step(const float accelMps2[3], const float gyroRadPerS[3]
       if (!stale && accelOk_ && rollKnown_ && !pitchHeld_) {
         fuseAccel(accelMps2[0]);
       }
-      if (stopped && gyroOk_ && rateQuiet) {
-        biasYRadPerS_ += biasGain_ * (gyroYRadPerS_ - biasYRadPerS_);
-        biasZRadPerS_ += biasGain_ * (gyroZRadPerS_ - biasZRadPerS_);
+      if (gyroOk_ && rateQuiet && (stopped || biasLearningInMotion_)) {
+        learnBias(stopped);
       }
       break;
     case 1:
@@ -236,6 +246,43 @@ void AttitudeObserver::step(const float accelMps2[3], const float gyroRadPerS[3]
     health |= observer_health::kAxialSlip;
   }
   health_ = health;
+}
+
+inline void AttitudeObserver::learnBias(bool stopped) {
+  if (biasCalibrationSlots_ < kBiasCalibrationSlots) {
+    // Start-up calibration: the plain mean of quiet standstill samples (the filter below would
+    // need several time constants to forget its start at 0). The body may still be settling
+    // (the wheels stopped, the tilt not yet): the means of the two halves must agree, else the
+    // second half becomes the first and the calibration goes on.
+    if (!stopped) {
+      return;
+    }
+    Real* sums =
+        biasCalibrationSlots_ < kBiasCalibrationSlots / 2 ? biasHalfSums_[0] : biasHalfSums_[1];
+    sums[0] += gyroYRadPerS_;
+    sums[1] += gyroZRadPerS_;
+    if (++biasCalibrationSlots_ < kBiasCalibrationSlots) {
+      return;
+    }
+    const Real* first = biasHalfSums_[0];
+    const Real* second = biasHalfSums_[1];
+    if (absBelow(first[0] - second[0], kBiasHalfAgreementSum) &&
+        absBelow(first[1] - second[1], kBiasHalfAgreementSum)) {
+      biasYRadPerS_ = (first[0] + second[0]) * kInverseBiasCalibrationSlots;
+      biasZRadPerS_ = (first[1] + second[1]) * kInverseBiasCalibrationSlots;
+      return;
+    }
+    biasHalfSums_[0][0] = second[0];
+    biasHalfSums_[0][1] = second[1];
+    biasHalfSums_[1][0] = 0.0f;
+    biasHalfSums_[1][1] = 0.0f;
+    biasCalibrationSlots_ = kBiasCalibrationSlots / 2;
+    return;
+  }
+  // Tracking the bias's drift: fast at a standstill, slowly in a straight pipe.
+  const Real gain = stopped ? biasGain_ : motionBiasGain_;
+  biasYRadPerS_ += gain * (gyroYRadPerS_ - biasYRadPerS_);
+  biasZRadPerS_ += gain * (gyroZRadPerS_ - biasZRadPerS_);
 }
 
 inline void AttitudeObserver::checkSlip(const float wheelRadPerS[3]) {

@@ -54,6 +54,9 @@ class AttitudeObserver {
   /// Slip checks (one per kSlots steps) in a row a wheel must differ from the median before
   /// kWheelSlip is raised: 40 ms.
   static constexpr uint8_t kSlipConfirmSlots = 2;
+  /// Quiet standstill slots whose gyro mean is the start-up bias calibration (0.64 s), in two
+  /// halves whose means must agree.
+  static constexpr uint8_t kBiasCalibrationSlots = 32;
   /// Slots (of kSlots steps) the accelerometer gate must stay shut before the estimate is
   /// re-seeded from the accelerometer: 2 s.
   static constexpr uint16_t kGateResetSlots = 100;
@@ -127,7 +130,14 @@ class AttitudeObserver {
   /// Inclination of the pipe in the observable plane that the turns so far added, rad.
   Real pipePitchRad() const { return pipePitchRad_; }
 
-  /// Gyro bias estimate about y and z, rad/s (learnt while the body is quiet and stopped).
+  /// Allows the bias to be learnt while the robot moves (a slow filter of the mean rate): only
+  /// where the true tilt rates average to zero, i.e. in a straight pipe with the tilt held, not
+  /// in a fitting or a stabilisation transient. Set by the controller.
+  void learnBiasInMotion(bool allowed) { biasLearningInMotion_ = allowed; }
+  /// The start-up calibration is complete: kBiasCalibrationSlots quiet standstill samples.
+  bool biasCalibrated() const { return biasCalibrationSlots_ >= kBiasCalibrationSlots; }
+  /// Gyro bias estimate about y and z, rad/s: the mean of the first quiet standstill samples,
+  /// then tracked at every quiet standstill (4-s filter) and in straight motion (60 s).
   Real gyroBiasYRadPerS() const { return biasYRadPerS_; }
   Real gyroBiasZRadPerS() const { return biasZRadPerS_; }
 
@@ -135,6 +145,7 @@ class AttitudeObserver {
   void checkSample(const float accelMps2[3], const float gyroRadPerS[3], bool imuFresh);
   void fuseAccel(Real accelXMps2);
   void checkSlip(const float wheelRadPerS[3]);
+  void learnBias(bool stopped);
   void stepRoll(Real accelY, Real accelZ);
   void setPitchCorrection(Real pitchRad);
   void setPipePitch(Real pipePitchRad);
@@ -145,12 +156,13 @@ class AttitudeObserver {
   // gains are for work done every kSlots steps.
   Real accelLimitMps2_ = 0.0f;
   Real gyroLimitRadPerS_ = 0.0f;
-  Real slotPeriodS_ = 0.0f;  // kSlots dt
-  Real pitchGain_ = 0.0f;    // kSlots dt / pitchCrossoverS
-  Real yawLeak_ = 0.0f;      // kSlots dt / yawLeakS
-  Real rollGain_ = 0.0f;     // kSlots dt / rollFilterS
-  Real biasGain_ = 0.0f;     // kSlots dt / 4 s
-  Real speedGain_ = 0.0f;    // kSlots dt / 40 ms
+  Real slotPeriodS_ = 0.0f;     // kSlots dt
+  Real pitchGain_ = 0.0f;       // kSlots dt / pitchCrossoverS
+  Real yawLeak_ = 0.0f;         // kSlots dt / yawLeakS
+  Real rollGain_ = 0.0f;        // kSlots dt / rollFilterS
+  Real biasGain_ = 0.0f;        // kSlots dt / 4 s
+  Real motionBiasGain_ = 0.0f;  // kSlots dt / 60 s
+  Real speedGain_ = 0.0f;       // kSlots dt / 40 ms
   Real slipThresholdRadPerS_ = 0.0f;
   Real tiltYPerRad_ = 0.0f;        // R_c / r_w sqrt(3)/2: wheel rad/s per rad/s of omega_y
   Real tiltZPerRad_ = 0.0f;        // R_c / r_w
@@ -174,6 +186,9 @@ class AttitudeObserver {
   Real gyroZRadPerS_ = 0.0f;
   Real biasYRadPerS_ = 0.0f;
   Real biasZRadPerS_ = 0.0f;
+  Real biasHalfSums_[2][2] = {{0.0f, 0.0f}, {0.0f, 0.0f}};  // calibration halves' y, z sums
+  uint8_t biasCalibrationSlots_ = 0;
+  bool biasLearningInMotion_ = false;
 
   Real gravityYMps2_ = 0.0f;  // low-passed specific force in the y-z plane
   Real gravityZMps2_ = 0.0f;

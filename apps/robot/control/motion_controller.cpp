@@ -60,6 +60,8 @@ void MotionController::setPeriod(float periodS) {
       config_.feedforwardVPerRadPerS * kLqrDriveForcePerVoltNPerV * inverseWheelRadiusPerM_;
   feedforwardDutyPerN_ = 0.0f;
   turnRateSlewPerStep_ = config_.turnRateSlewRadPerS2 * periodS;
+  calibrationWaitLimit_ = static_cast<uint16_t>(config_.calibrationWaitS / periodS);
+  straightSettleSteps_ = static_cast<uint16_t>(config_.biasSettleS / periodS);
   turnAxisYPerStep_ = turnAxisY_ * periodS;
   turnAxisZPerStep_ = turnAxisZ_ * periodS;
   updateWheelPerRate();
@@ -77,7 +79,16 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
       in.batteryV,
       !active(phase_) || (observer_.slotRun() == kBatterySlot && blendStepsLeft_ == 0));
 
-  const MotionPhase commanded = in.command.phase;
+  MotionPhase commanded = in.command.phase;
+  // The first move waits for the gyro's start-up calibration with the bridges off, the body
+  // resting on its arms (at most calibrationWaitS; then it goes with the bias it has): a bias
+  // left in the gyro turns into the rotation error of a turn, 0.5 deg/s into 6 deg over a
+  // 135-deg bend in 22 in. (Held by the LQR instead, the body never got quiet enough.)
+  if (active(commanded) && !observer_.biasCalibrated() &&
+      calibrationWaitSteps_ < calibrationWaitLimit_) {
+    ++calibrationWaitSteps_;
+    commanded = MotionPhase::Idle;
+  }
   if (commanded != commandPhase_ || commandIsNew_) {
     commandIsNew_ = false;
     commandPhase_ = commanded;
@@ -181,7 +192,15 @@ inline void MotionController::stepStraight(ControlOutputs& out) {
     observer_.state(x);
     stabiliser_.computeDuty(x, correction);
     out.stabiliserActive = true;
+    if (straightSteps_ < straightSettleSteps_) {
+      ++straightSteps_;
+    }
+  } else {
+    straightSteps_ = 0;
   }
+  // Once the tilt has settled in the straight pipe, its rates average to zero: the gyro's mean
+  // is its bias.
+  observer_.learnBiasInMotion(straightSteps_ >= straightSettleSteps_);
   if (blendStepsLeft_ != 0) {
     --blendStepsLeft_;
     if (blendStepsLeft_ != 0) {
@@ -222,6 +241,8 @@ inline void MotionController::stepStraight(ControlOutputs& out) {
 
 void MotionController::enter(MotionPhase phase, const ControlInputs& in) {
   observer_.holdPitch(false);  // a turn left for another phase gives the pitch back
+  observer_.learnBiasInMotion(false);
+  straightSteps_ = 0;
   const bool wasActive = active(phase_);
   if (!active(phase)) {
     phase_ = phase;

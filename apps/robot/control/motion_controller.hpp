@@ -58,6 +58,11 @@ struct MotionControllerConfig {
   float turnToleranceRad = 0.0872665f;  ///< 5 deg: the turn is complete within this
   float turnTimeMarginS = 3.0f;         ///< bound = 2 x planned duration + this
   float imuLossFaultS = 0.1f;
+  /// The first move waits at most this long for the gyro bias calibration, s (< 300).
+  float calibrationWaitS = 2.0f;
+  /// Straight motion with the LQR on for this long before the gyro bias is learnt in motion,
+  /// s (< 300): the stabilisation transient is over.
+  float biasSettleS = 3.0f;
 };
 
 /// The motion controller. Pure logic (no I/O): the app feeds ControlInputs every period and
@@ -121,6 +126,10 @@ class MotionController {
   Real nextContactRadiusM_ = 0.0f;  // for the next turn (setTurnGeometry)
   Real nextTurnRadiusM_ = 0.0f;
   bool commandIsNew_ = false;
+  uint16_t calibrationWaitSteps_ = 0;  // steps waited for the bias calibration
+  uint16_t calibrationWaitLimit_ = 0;
+  uint16_t straightSteps_ = 0;  // straight steps with the LQR on, up to straightSettleSteps_
+  uint16_t straightSettleSteps_ = 0;
 
   MotionPhase commandPhase_ = MotionPhase::Idle;  // the command's phase at the previous step
   MotionPhase phase_ = MotionPhase::Idle;

@@ -1,9 +1,9 @@
 // tests/target/avr/control_bench_image.cpp — measures one motion-control step (observer, LQR,
-// three wheel PIDs: MotionController::step in TrackSpeed) in simavr for scripts/bench: 512
-// steps on a synthetic sensor sequence (a decaying tilt oscillation, wheels speeding up with
-// encoder-like quantisation, battery sag), each timed with Timer1 (clk/1 since boot); then 256
-// steps of the turn phase (observer, turn generator, three wheel PIDs) on a body rotating with
-// the pipe.
+// three wheel PIDs: MotionController::step in TrackSpeed) in simavr for scripts/bench: after the
+// gyro calibration at rest, 512 steps on a synthetic sensor sequence (a decaying tilt
+// oscillation, wheels speeding up with encoder-like quantisation, battery sag), each timed with
+// Timer1 (clk/1 since boot); then 256 steps of the turn phase (observer, turn generator, three
+// wheel PIDs) on a body rotating with the pipe.
 // SPDX-License-Identifier: Apache-2.0
 #include <avr/interrupt.h>
 #include <avr/io.h>
@@ -78,6 +78,16 @@ int main() {
   const float sinStep = 0.04998f;
   float speedMps = 0.0f;
   uint16_t worst = 0;
+  // The gyro's start-up calibration first (the robot at rest), as on the robot: the first move
+  // waits for it.
+  for (uint8_t i = 0; i < 3; ++i) {
+    in.accelMps2[i] = i == 1 ? 9.80665f : 0.0f;
+    in.gyroRadPerS[i] = 0.001f;
+    in.wheelRadPerS[i] = 0.0f;
+  }
+  while (!controller.observer().biasCalibrated()) {
+    controller.step(in, 0.005f);
+  }
   for (uint16_t k = 0; k < kSteps + 8; ++k) {
     const float nextPhi = 0.999f * (cosStep * phiRad + sinStep * 0.1f * phiRateRadPerS);
     phiRateRadPerS = 0.999f * (cosStep * phiRateRadPerS - sinStep * 10.0f * phiRad);

@@ -28,7 +28,7 @@ struct RunResult {
   double estimateErrorDeg = 0.0;  // max |phi_hat - phi|, |psi_hat - psi| over the last 3 s
   double speedOvershootMps = 0.0;
   bool jammed = false;
-  bool armed = true;
+  bool armed = true;  // once armed after the gyro calibration, never disarmed again
 };
 
 // The firmware's SI conversions on the world's raw readings (closed_loop_world.hpp).
@@ -43,13 +43,16 @@ RunResult run(double speedMps, double phiDeg, double psiDeg, double durationS, i
   ControlInputs in;
   in.command = MotionCommand{MotionPhase::TrackSpeed, static_cast<float>(speedMps), 0.0f, 0.0f};
   RunResult r;
+  bool everArmed = false;
   double speedSum = 0.0;
   int speedCount = 0;
   const int periods = static_cast<int>(durationS / 0.005);
   for (int k = 0; k < periods; ++k) {
     sensors.read(world, k, in);
     const ControlOutputs out = controller.step(in, 0.005f);
-    r.armed = r.armed && out.armBridges;
+    // The first move waits for the gyro calibration (motion_controller_test.cpp).
+    everArmed = everArmed || out.armBridges;
+    r.armed = r.armed && (out.armBridges || !everArmed);
     world.setMotorDuties({out.duty[0], out.duty[1], out.duty[2]});
     world.run(5);
     const hil::sim::GroundTruth g = world.groundTruth();

@@ -32,6 +32,14 @@ ControlInputs restingInputs() {
   return in;
 }
 
+// Idle at rest until the gyro's start-up calibration is complete (the first move waits for it).
+void calibrate(MotionController& c, const ControlInputs& resting) {
+  for (int k = 0; k < 4 * AttitudeObserver::kBiasCalibrationSlots + 4; ++k) {
+    c.step(resting, kDt);
+  }
+  ASSERT_TRUE(c.observer().biasCalibrated());
+}
+
 TEST(MotionControllerTest, IdleDisarmsWithZeroDuty) {
   MotionController c;
   const ControlOutputs out = c.step(restingInputs(), kDt);
@@ -46,7 +54,7 @@ TEST(MotionControllerTest, IdleDisarmsWithZeroDuty) {
 TEST(MotionControllerTest, TrackSpeedRampsTheSetPointAndStartsFromZeroDuty) {
   MotionController c;
   ControlInputs in = restingInputs();
-  c.step(in, kDt);
+  calibrate(c, in);
   in.command = MotionCommand{MotionPhase::TrackSpeed, 0.3f, 0.0f, 0.0f};
   ControlOutputs out = c.step(in, kDt);
   EXPECT_TRUE(out.armBridges);
@@ -72,7 +80,7 @@ TEST(MotionControllerTest, TrackSpeedRampsTheSetPointAndStartsFromZeroDuty) {
 TEST(MotionControllerTest, TiltGivesZeroSumLqrCorrections) {
   MotionController c;
   ControlInputs in = restingInputs();
-  c.step(in, kDt);
+  calibrate(c, in);
   in.command = MotionCommand{MotionPhase::HoldStill, 0.0f, 0.0f, 0.0f};
   // phi = 3 deg at roll 90 is seen in accel x: f_x = g sin(phi) (pitch = phi).
   in.accelMps2[0] = kG * std::sin(3.0f * kPi / 180.0f);
@@ -95,7 +103,7 @@ TEST(MotionControllerTest, TiltGivesZeroSumLqrCorrections) {
 TEST(MotionControllerTest, SwitchingPhasesIsBumpless) {
   MotionController c;
   ControlInputs in = restingInputs();
-  c.step(in, kDt);
+  calibrate(c, in);
   in.command = MotionCommand{MotionPhase::TrackSpeed, 0.3f, 0.0f, 0.0f};
   ControlOutputs out = c.step(in, kDt);
   for (int k = 0; k < 300; ++k) {
@@ -119,7 +127,7 @@ TEST(MotionControllerTest, SwitchingPhasesIsBumpless) {
 TEST(MotionControllerTest, StaleImuTurnsTheLqrOffButKeepsDriving) {
   MotionController c;
   ControlInputs in = restingInputs();
-  c.step(in, kDt);
+  calibrate(c, in);
   in.command = MotionCommand{MotionPhase::TrackSpeed, 0.2f, 0.0f, 0.0f};
   c.step(in, kDt);
   in.imuFresh = false;
@@ -140,7 +148,7 @@ TEST(MotionControllerTest, TurnCompletesOnTheRotationAndReturnsToTrackSpeed) {
   MotionController c(config);
   c.setTurnGeometry(0.1778f, 0.5334f);
   ControlInputs in = restingInputs();
-  c.step(in, kDt);
+  calibrate(c, in);
   const float v = 0.15f;
   for (float& w : in.wheelRadPerS) {
     w = v / 0.03f;
@@ -176,7 +184,7 @@ TEST(MotionControllerTest, TurnCompletesOnTheRotationAndReturnsToTrackSpeed) {
 // One step of `c` at rest, then the inputs of the wheels rolling at 0.15 m/s with `command`.
 ControlInputs rollingInto(MotionController& c, const MotionCommand& command) {
   ControlInputs in = restingInputs();
-  c.step(in, kDt);
+  calibrate(c, in);
   for (float& w : in.wheelRadPerS) {
     w = 0.15f / 0.03f;
   }
@@ -312,7 +320,7 @@ TEST(MotionControllerTest, ANewTurnCommandRestartsTheTurnOnTheNextFittingsGeomet
 TEST(MotionControllerTest, LosingTheImuDuringATurnFaults) {
   MotionController c;
   ControlInputs in = restingInputs();
-  c.step(in, kDt);
+  calibrate(c, in);
   in.command = MotionCommand{MotionPhase::Turn, 0.15f, 0.5f * kPi, 0.0f};
   c.step(in, kDt);
   in.imuFresh = false;
@@ -325,6 +333,72 @@ TEST(MotionControllerTest, LosingTheImuDuringATurnFaults) {
   EXPECT_EQ(out.fault, ControlFault::ImuLost);
   EXPECT_NEAR(steps * kDt, 0.02f + 0.1f, 0.011f);
   EXPECT_FALSE(out.armBridges);
+}
+
+TEST(MotionControllerTest, TheFirstMoveWaitsForTheGyroCalibrationAndLearnsTheBias) {
+  MotionController c;
+  ControlInputs in = restingInputs();
+  in.gyroRadPerS[1] = 0.01f;  // 0.57 deg/s of bias about y and -0.29 about z
+  in.gyroRadPerS[2] = -0.005f;
+  in.command = MotionCommand{MotionPhase::TrackSpeed, 0.3f, 0.0f, 0.0f};
+  int stillSteps = 0;
+  ControlOutputs out = c.step(in, kDt);
+  while (out.phase == MotionPhase::Idle && stillSteps < 1000) {
+    EXPECT_FALSE(out.armBridges);
+    ++stillSteps;
+    out = c.step(in, kDt);
+  }
+  // Still, bridges off, for 32 slots of 4 steps (0.64 s), then it drives with the bias known.
+  EXPECT_GE(stillSteps, 4 * AttitudeObserver::kBiasCalibrationSlots - 4);
+  EXPECT_LE(stillSteps, 4 * AttitudeObserver::kBiasCalibrationSlots + 4);
+  EXPECT_EQ(out.phase, MotionPhase::TrackSpeed);
+  EXPECT_NEAR(c.observer().gyroBiasYRadPerS(), 0.01f, 1e-6f);
+  EXPECT_NEAR(c.observer().gyroBiasZRadPerS(), -0.005f, 1e-6f);
+}
+
+TEST(MotionControllerTest, ARobotThatCannotStandStillGoesAfterTheCalibrationBound) {
+  MotionController c;
+  ControlInputs in = restingInputs();
+  for (float& w : in.wheelRadPerS) {
+    w = 2.0f;  // pushed along by the flow: never stopped, never calibrated
+  }
+  in.command = MotionCommand{MotionPhase::TrackSpeed, 0.3f, 0.0f, 0.0f};
+  int stillSteps = 0;
+  ControlOutputs out = c.step(in, kDt);
+  while (out.phase == MotionPhase::Idle && stillSteps < 2000) {
+    ++stillSteps;
+    out = c.step(in, kDt);
+  }
+  EXPECT_FALSE(c.observer().biasCalibrated());
+  EXPECT_EQ(stillSteps, 400) << "calibrationWaitS = 2 s at 5 ms";
+  EXPECT_EQ(out.phase, MotionPhase::TrackSpeed);
+}
+
+TEST(MotionControllerTest, TheBiasIsLearntInStraightMotionOnlyOnceTheTiltHasSettled) {
+  MotionController c;
+  ControlInputs in = restingInputs();
+  calibrate(c, in);
+  // Driving at a steady speed, level, while the bias drifts by 0.01 rad/s.
+  in.command = MotionCommand{MotionPhase::TrackSpeed, 0.15f, 0.0f, 0.0f};
+  for (float& w : in.wheelRadPerS) {
+    w = 0.15f / 0.03f;
+  }
+  in.gyroRadPerS[1] = 0.01f;
+  for (int k = 0; k < 3 * 200 - 10; ++k) {
+    c.step(in, kDt);
+  }
+  EXPECT_FLOAT_EQ(c.observer().gyroBiasYRadPerS(), 0.0f) << "not in the first 3 s";
+  for (int k = 0; k < 60 * 200; ++k) {
+    c.step(in, kDt);
+  }
+  // One 60-s time constant: 63 % of the drift learnt.
+  EXPECT_NEAR(c.observer().gyroBiasYRadPerS(), 0.0063f, 0.0005f);
+  in.command = MotionCommand{MotionPhase::Turn, 0.15f, 0.5f * kPi, 0.5f * kPi};
+  const float beforeTurn = c.observer().gyroBiasYRadPerS();
+  for (int k = 0; k < 200; ++k) {
+    c.step(in, kDt);
+  }
+  EXPECT_FLOAT_EQ(c.observer().gyroBiasYRadPerS(), beforeTurn) << "never in a fitting";
 }
 
 }  // namespace
