@@ -9,7 +9,11 @@ bool takeControlCommandFrame(const hil::protocol::ControlCommand& frame, MotionC
   const uint16_t diameterMm = frame.pipeDiameterMm;
   const uint8_t radiusEighths = frame.turnRadiusEighthD;
   const bool isTurn = frame.phase == static_cast<uint8_t>(MotionPhase::Turn);
-  if ((isTurn && (diameterMm == 0 || radiusEighths == 0)) ||
+  const uint16_t speedMmps =
+      static_cast<uint16_t>(frame.speedMmps < 0 ? -frame.speedMmps : frame.speedMmps);
+  if ((isTurn && speedMmps != 0 &&
+       (speedMmps < kMinTurnSpeedMmps || speedMmps > kMaxTurnSpeedMmps)) ||
+      (isTurn && (diameterMm == 0 || radiusEighths == 0)) ||
       (diameterMm != 0 && (diameterMm < kMinPipeDiameterMm || diameterMm > kMaxPipeDiameterMm)) ||
       (radiusEighths != 0 &&
        (radiusEighths < kMinTurnRadiusEighthD || radiusEighths > kMaxTurnRadiusEighthD))) {

@@ -32,10 +32,18 @@ constexpr uint16_t kMaxPipeDiameterMm = 600;
 constexpr uint8_t kMinTurnRadiusEighthD = 4;
 constexpr uint8_t kMaxTurnRadiusEighthD = 63;
 
+/// A turn's own speed, |mm/s| (0: the controller's default, MotionControllerConfig::
+/// turnSpeedMps): below 50 mm/s the turn's time bound grows past a minute; above 300 mm/s the
+/// turn rate in a 9-in tee branch (R = 0.17 m) passes 100 deg/s and the wheels' differential
+/// 7 rad/s, beyond what the turn generator was tried at (docs/control.md, "Turn speed").
+constexpr uint16_t kMinTurnSpeedMmps = 50;
+constexpr uint16_t kMaxTurnSpeedMmps = 300;
+
 /// Takes `frame` into `command` and `geometry`. A geometry field of 0 keeps the value in force,
 /// except in a turn, which must carry its fitting's (never the previous fitting's by accident).
-/// False, and both left as they were, when a turn lacks its geometry or a geometry field is
-/// outside the ranges above: the previous command stays in force (the caller counts it).
+/// False, and both left as they were, when a turn lacks its geometry, a geometry field is
+/// outside the ranges above, or a turn's speed is neither 0 nor within the turn speed range:
+/// the previous command stays in force (the caller counts it).
 bool takeControlCommandFrame(const hil::protocol::ControlCommand& frame, MotionCommand& command,
                              TurnGeometry& geometry);
 

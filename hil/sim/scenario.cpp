@@ -23,6 +23,9 @@ constexpr double kMaxScheduleS = 86400.0;
 constexpr double kMaxRouteM = 100000.0;
 /// The ControlCommand frame's set-point ranges (hil/protocol/frames.hpp).
 constexpr double kMaxCommandSpeedMps = 1.5;
+// A turn's own speed: robot::kMinTurnSpeedMmps .. kMaxTurnSpeedMmps (apps/robot).
+constexpr double kMinTurnSpeedMps = 0.05;
+constexpr double kMaxTurnSpeedMps = 0.3;
 constexpr long long kMaxTurnAngleDeg = 180;
 constexpr long long kMaxTurnAzimuthDeg = 180;
 /// The frame carries the diameter in 10 bits of mm (up to 40 in) and the centreline radius in
@@ -93,7 +96,7 @@ ScheduledCommand readCommand(const YamlFields& f, const YAML::Node& node, const 
   const bool isTurn = c.phase == ControlPhase::Turn;
   for (const char* key :
        {"speedMps", "turnAngleDeg", "turnAzimuthDeg", "pipeDiameterIn", "turnRadiusDiameters"}) {
-    const bool belongs = std::string(key) == "speedMps" ? isTrack : isTurn;
+    const bool belongs = std::string(key) == "speedMps" ? isTrack || isTurn : isTurn;
     if (!belongs && f.has(node, key)) {
       f.fail(node[key], node, YamlFields::join(path, key),
              std::string("not a set-point of phase ") + toString(c.phase));
@@ -111,6 +114,14 @@ ScheduledCommand readCommand(const YamlFields& f, const YAML::Node& node, const 
         f.number(node, path, "pipeDiameterIn", kMinPipeDiameterIn, kMaxPipeDiameterIn);
     c.turnRadiusDiameters = f.number(node, path, "turnRadiusDiameters", kMinTurnRadiusDiameters,
                                      kMaxTurnRadiusDiameters);
+    // Optional: the firmware's default turn speed without it (0 in the frame).
+    if (f.has(node, "speedMps")) {
+      c.speedMps = f.number(node, path, "speedMps", -kMaxTurnSpeedMps, kMaxTurnSpeedMps);
+      if (std::fabs(c.speedMps) < kMinTurnSpeedMps) {
+        f.fail(node["speedMps"], node, YamlFields::join(path, "speedMps"),
+               "a turn's speed must be at least 0.05 m/s (leave it out for the default)");
+      }
+    }
     const double steps = c.turnRadiusDiameters / kTurnRadiusStepDiameters;
     if (std::fabs(steps - std::round(steps)) > 1e-9) {
       f.fail(node["turnRadiusDiameters"], node, YamlFields::join(path, "turnRadiusDiameters"),

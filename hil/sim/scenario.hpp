@@ -38,8 +38,9 @@ struct ScheduledCommand {
   /// Instead of atS (turn commands only): sent when the robot's route distance reaches it, m.
   std::optional<double> atRouteM;
   ControlPhase phase = ControlPhase::Idle;
-  double speedMps = 0.0;        ///< TrackSpeed set-point, -1.5..1.5 m/s, sent in whole mm/s
-  int turnAngleDeg = 0;         ///< Turn: the fitting's angle, 0..180
+  double speedMps = 0.0;  ///< TrackSpeed set-point, -1.5..1.5 m/s; a turn's own speed, 0.05..0.3
+                          ///< m/s (either sign) or 0 for the firmware's default; sent in whole mm/s
+  int turnAngleDeg = 0;   ///< Turn: the fitting's angle, 0..180
   int turnAzimuthDeg = 0;       ///< Turn: about the pipe axis from up towards the right, -180..180
   double pipeDiameterIn = 0.0;  ///< Turn: the pipe's inner diameter at the fitting, 9..22 in
   double turnRadiusDiameters = 0.0;  ///< Turn: the fitting's centreline radius, 0.5..7.875 D

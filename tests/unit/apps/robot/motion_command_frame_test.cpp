@@ -1,5 +1,5 @@
 // tests/unit/apps/robot/motion_command_frame_test.cpp — the robot's take of a ControlCommand
-// frame: units, the geometry kept when a field is 0, and impossible geometry refused.
+// frame: units, the geometry kept when a field is 0, impossible geometry and turn speeds refused.
 // SPDX-License-Identifier: Apache-2.0
 #include "apps/robot/motion_command_frame.hpp"
 
@@ -50,6 +50,29 @@ TEST(MotionCommandFrameTest, AZeroFieldKeepsTheGeometryInForce) {
   ASSERT_TRUE(takeControlCommandFrame(hold, command, geometry));
   EXPECT_FLOAT_EQ(geometry.pipeDiameterM, 0.559f);
   EXPECT_FLOAT_EQ(geometry.turnRadiusDiameters, 1.5f) << "the radius in D stays";
+}
+
+// A turn's speed: 0 takes the controller's default; 50..300 mm/s either way; else refused.
+TEST(MotionCommandFrameTest, ATurnSpeedOutsideTheTurnRangeRefusesTheCommand) {
+  MotionCommand command = {MotionPhase::TrackSpeed, 0.3f, 0.0f, 0.0f};
+  TurnGeometry geometry = kBootTurnGeometry;
+  for (const int16_t speedMmps : {0, 50, -50, 300, -300}) {
+    hil::protocol::ControlCommand frame = turnFrame(356, 12);
+    frame.speedMmps = speedMmps;
+    EXPECT_TRUE(takeControlCommandFrame(frame, command, geometry)) << speedMmps;
+    EXPECT_FLOAT_EQ(command.speedMps, speedMmps * 0.001f);
+  }
+  for (const int16_t speedMmps : {1, 49, -49, 301, -301, 1500}) {
+    hil::protocol::ControlCommand frame = turnFrame(356, 12);
+    frame.speedMmps = speedMmps;
+    command.speedMps = 0.123f;
+    EXPECT_FALSE(takeControlCommandFrame(frame, command, geometry)) << speedMmps;
+    EXPECT_FLOAT_EQ(command.speedMps, 0.123f) << "left as it was";
+  }
+  hil::protocol::ControlCommand track = {};
+  track.phase = 1;
+  track.speedMmps = 1500;  // the range is a turn's only
+  EXPECT_TRUE(takeControlCommandFrame(track, command, geometry));
 }
 
 // An impossible geometry, or a turn without its fitting's, refuses the whole command.

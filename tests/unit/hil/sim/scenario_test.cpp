@@ -256,6 +256,15 @@ TEST(SimScenarioControlTest, NoControlSectionAndATurnOnlyScheduleEvaluateNothing
 )");
   ASSERT_TRUE(sc.control.has_value());
   EXPECT_EQ(sc.control->evaluatedCommand, -1);
+  EXPECT_DOUBLE_EQ(sc.control->commands[0].speedMps, 0.0) << "the firmware's default speed";
+}
+
+TEST(SimScenarioControlTest, ATurnMayGiveItsOwnSpeed) {
+  const Scenario sc = test::loadTextOrFail(std::string(kControlNetwork) + R"(control:
+  commands: [{atS: 0, phase: turn, turnAngleDeg: 45, turnAzimuthDeg: 0, pipeDiameterIn: 14,
+              turnRadiusDiameters: 1.5, speedMps: -0.3}]
+)");
+  EXPECT_DOUBLE_EQ(sc.control->commands[0].speedMps, -0.3);
 }
 
 TEST(SimScenarioControlTest, ATurnPlacedByPositionNeedsTheWindowsEnd) {
@@ -354,6 +363,14 @@ INSTANTIATE_TEST_SUITE_P(
                       "    - {atS: 0, phase: trackSpeed, speedMps: 0.2, pipeDiameterIn: 14}\n",
                       12, "control.commands[0].pipeDiameterIn",
                       "not a set-point of phase trackSpeed"},
+        BrokenControl{"control:\n  commands:\n"
+                      "    - {atS: 0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
+                      "       pipeDiameterIn: 14, turnRadiusDiameters: 1.5, speedMps: 0.04}\n",
+                      13, "control.commands[0].speedMps", "at least 0.05 m/s"},
+        BrokenControl{"control:\n  commands:\n"
+                      "    - {atS: 0, phase: turn, turnAngleDeg: 90, turnAzimuthDeg: 0,\n"
+                      "       pipeDiameterIn: 14, turnRadiusDiameters: 1.5, speedMps: -0.31}\n",
+                      13, "control.commands[0].speedMps", "outside [-0.3, 0.3]"},
         BrokenControl{"control:\n  commands:\n"
                       "    - {atS: 0, phase: idle, turnAzimuthDeg: 0}\n",
                       12, "control.commands[0].turnAzimuthDeg", "not a set-point of phase idle"},
