@@ -247,8 +247,10 @@ std::string controlReport(const sim::GroundTruth& truth) {
     const sim::ScheduledCommand& c = run.control->commands[i];
     j << (i ? ", " : "") << "{\"at_s\": " << (c.atRouteM ? std::string("null") : jsonNumber(c.atS))
       << ", \"at_route_m\": " << (c.atRouteM ? jsonNumber(*c.atRouteM) : std::string("null"))
-      << ", \"phase\": " << jsonString(toString(c.phase))
-      << ", \"speed_mps\": " << (c.phase == sim::ControlPhase::TrackSpeed ? c.speedMps : 0.0)
+      << ", \"phase\": " << jsonString(toString(c.phase)) << ", \"speed_mps\": "
+      << (c.phase == sim::ControlPhase::TrackSpeed || c.phase == sim::ControlPhase::Turn
+              ? c.speedMps
+              : 0.0)
       << ", \"turn_angle_deg\": " << c.turnAngleDeg
       << ", \"turn_azimuth_deg\": " << c.turnAzimuthDeg
       << ", \"pipe_diameter_in\": " << c.pipeDiameterIn
@@ -460,8 +462,25 @@ int main(int argc, char** argv) {
     failures.push_back(std::to_string(board::link::counters().controlCommandsDropped) +
                        " motion commands dropped by the firmware's link (its queue was full)");
   }
-  if (world.groundTruth().jammed) {
+  const sim::GroundTruth truth = world.groundTruth();
+  if (truth.jammed) {
     failures.push_back("the robot jammed");
+  }
+  // A run passes only when the robot got through every fitting it entered.
+  for (const sim::TurnRecord& turn : truth.turns) {
+    if (turn.outcome == sim::TurnOutcome::Succeeded) {
+      continue;
+    }
+    std::ostringstream failure;
+    failure << "fitting " << turn.fittingId << " (" << sim::toString(turn.configuration) << "): ";
+    if (turn.outcome == sim::TurnOutcome::InProgress) {
+      failure << "the robot was still inside when the run ended";
+    } else {
+      failure << sim::toString(turn.outcome) << ", rotation error " << std::setprecision(3)
+              << (turn.rotationAchievedRad - turn.targetRotationRad) * 180.0 / M_PI
+              << " deg, largest tilt " << turn.maxTiltRad * 180.0 / M_PI << " deg";
+    }
+    failures.push_back(failure.str());
   }
   const std::string json = report(options, scenario, seed, wallS, failures);
   if (!options.jsonPath.empty()) {

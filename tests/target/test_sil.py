@@ -134,12 +134,12 @@ def test_table3_scenario_reports_control_metrics(tmp_path):
     }
     assert control["speed_band_mps"] == pytest.approx(0.02)
     assert control["attitude_band_deg"] == 2
-    for key in ("speed_rms_error_mps", "phi_band_deg", "psi_band_deg"):
-        assert isinstance(control[key], (int, float)) and math.isfinite(control[key]), key
-        assert control[key] >= 0, key
-    # The firmware does not act on commands yet: the settle times may be null, never negative.
+    # The figures the firmware's controller reaches (test_control_sil.py holds the bounds over
+    # the other runs): it tracks 0.2 m/s within a few mm/s and holds the band.
+    assert 0 <= control["speed_rms_error_mps"] < 0.003
+    assert 0 <= control["phi_band_deg"] < 1.0 and 0 <= control["psi_band_deg"] < 1.0
     for key in ("speed_settle_s", "attitude_settle_s"):
-        assert control[key] is None or 0 <= control[key] <= 20, key
+        assert control[key] is not None and 0 < control[key] < 5.0, key
     assert control["turns"] == []
     assert report["link"]["control_commands_sent"] == 1
     assert report["link"]["control_commands_to_firmware"] == 1

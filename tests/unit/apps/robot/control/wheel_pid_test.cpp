@@ -1,5 +1,6 @@
 // tests/unit/apps/robot/control/wheel_pid_test.cpp — the wheel speed PID on a first-order wheel
-// model: step response, anti-windup after a long saturation, bumpless track(), no derivative
+// model: step response, anti-windup after a long saturation at either limit and through either
+// entry, bumpless track(), no derivative
 // kick on set-point steps, output limits.
 // SPDX-License-Identifier: Apache-2.0
 #include "apps/robot/control/wheel_pid.hpp"
@@ -7,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "apps/robot/control/float_math.hpp"
 
 namespace robot {
 namespace {
@@ -39,51 +42,77 @@ TEST(WheelPidTest, StepResponseReachesTheSetPointWithoutSteadyError) {
   EXPECT_LT(peak, 11.5f) << "overshoot below 15 %";
 }
 
-TEST(WheelPidTest, AntiWindupGivesNoOvershootAfterALongSaturation) {
+// Anti-windup at either limit, through either entry: update() (the turn) and updateDuty() (the
+// straight phases, where the controller forms the error terms once for the three wheels).
+struct WindupCase {
+  float sign;      // +1: the wheel is held below a forward set-point; -1: above a reverse one
+  bool dutyEntry;  // updateDuty() instead of update()
+};
+
+class WheelPidWindupTest : public ::testing::TestWithParam<WindupCase> {
+ protected:
+  // One step of the PID under test at set-point `setpoint`, returns the duty.
+  float step(WheelPid& pid, float setpoint, float measured) const {
+    if (!GetParam().dutyEntry) {
+      return pid.update(setpoint, measured, 0.0f);
+    }
+    const PidErrorTerms terms = pid.errorTerms(setpoint, measured);
+    return dutyToReal(pid.updateDuty(toDuty(terms.proportionalDuty), toDuty(terms.integralStepDuty),
+                                     signOf(terms.errorRadPerS)));
+  }
+};
+
+TEST_P(WheelPidWindupTest, GivesNoOvershootAfterALongSaturation) {
+  const float sign = GetParam().sign;
   WheelPidGains gains;
   gains.outputMaxDuty = 0.3f;
   gains.outputMinDuty = -0.3f;
   WheelPid pid(gains, kDt);
   Wheel wheel;
-  wheel.loadDuty = 0.25f;  // the wheel cannot reach 10 rad/s: saturated for 5 s
+  wheel.loadDuty = 0.25f * sign;  // the wheel cannot reach the set-point: saturated for 5 s
+  const float setpoint = 10.0f * sign;
   for (int k = 0; k < 1000; ++k) {
-    wheel.step(pid.update(10.0f, wheel.omegaRadPerS, 0.0f));
+    wheel.step(step(pid, setpoint, wheel.omegaRadPerS));
   }
   EXPECT_TRUE(pid.saturated());
-  EXPECT_LE(pid.integralDuty(), 0.6f) << "the integrator did not wind up";
+  EXPECT_LE(std::fabs(pid.integralDuty()), 0.6f) << "the integrator did not wind up";
   wheel.loadDuty = 0.0f;  // the load goes away
   float peak = 0.0f;
   for (int k = 0; k < 600; ++k) {
-    wheel.step(pid.update(10.0f, wheel.omegaRadPerS, 0.0f));
-    peak = std::fmax(peak, wheel.omegaRadPerS);
+    wheel.step(step(pid, setpoint, wheel.omegaRadPerS));
+    peak = std::fmax(peak, wheel.omegaRadPerS * sign);
   }
   EXPECT_LT(peak, 10.5f) << "no overshoot beyond 5 %";
-  EXPECT_NEAR(wheel.omegaRadPerS, 10.0f, 0.1f);
+  EXPECT_NEAR(wheel.omegaRadPerS, setpoint, 0.1f);
 }
 
-TEST(WheelPidTest, WithoutTheLimitCheckTheSameRunWouldOvershoot) {
-  // Reference for the test above: an integrator that winds freely for 5 s.
-  float integral = 0.0f;
+TEST_P(WheelPidWindupTest, WithoutTheLimitTheSameRunOvershoots) {
+  // The reference for the test above: the same PID given limits too wide to saturate, behind
+  // a clamp of its output that it does not know about, winds up and overshoots.
+  const float sign = GetParam().sign;
+  WheelPidGains gains;
+  gains.outputMaxDuty = 10.0f;
+  gains.outputMinDuty = -10.0f;
+  WheelPid pid(gains, kDt);
   Wheel wheel;
-  wheel.loadDuty = 0.25f;
-  const WheelPidGains g;
+  wheel.loadDuty = 0.25f * sign;
+  const float setpoint = 10.0f * sign;
+  const auto clamped = [](float duty) { return std::fmin(0.3f, std::fmax(-0.3f, duty)); };
   for (int k = 0; k < 1000; ++k) {
-    const float e = 10.0f - wheel.omegaRadPerS;
-    integral += g.kiDutyPerRad * kDt * e;
-    const float u = g.kpDutyPerRadPerS * e + integral;
-    wheel.step(std::fmin(0.3f, std::fmax(-0.3f, u)));
+    wheel.step(clamped(step(pid, setpoint, wheel.omegaRadPerS)));
   }
   wheel.loadDuty = 0.0f;
   float peak = 0.0f;
   for (int k = 0; k < 600; ++k) {
-    const float e = 10.0f - wheel.omegaRadPerS;
-    integral += g.kiDutyPerRad * kDt * e;
-    const float u = g.kpDutyPerRadPerS * e + integral;
-    wheel.step(std::fmin(0.3f, std::fmax(-0.3f, u)));
-    peak = std::fmax(peak, wheel.omegaRadPerS);
+    wheel.step(clamped(step(pid, setpoint, wheel.omegaRadPerS)));
+    peak = std::fmax(peak, wheel.omegaRadPerS * sign);
   }
   EXPECT_GT(peak, 12.0f);
 }
+
+INSTANTIATE_TEST_SUITE_P(BothLimitsBothEntries, WheelPidWindupTest,
+                         ::testing::Values(WindupCase{1.0f, false}, WindupCase{-1.0f, false},
+                                           WindupCase{1.0f, true}, WindupCase{-1.0f, true}));
 
 TEST(WheelPidTest, OutputStaysWithinTheLimitsWithFeedForward) {
   WheelPidGains gains;
