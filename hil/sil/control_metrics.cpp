@@ -73,6 +73,12 @@ void ControlMetrics::sample(double timeS, double speedMps, double phiDeg, double
   psiMaxDeg_ = std::max(psiMaxDeg_, psiDeg);
 }
 
+void ControlMetrics::endInterval(double sentS) {
+  window_.intervalEndS = std::max(window_.commandAtS, std::min(window_.intervalEndS, sentS));
+  window_.steadyToS = std::min(window_.steadyToS, window_.intervalEndS);
+  window_.steadyFromS = std::min(window_.steadyFromS, window_.steadyToS);
+}
+
 MetricResult ControlMetrics::result() const {
   MetricResult r;
   r.steadySamples = steadySamples_;

@@ -45,6 +45,10 @@ class ControlMetrics {
 
   /// One ground-truth sample at `timeS` (after the world's step to that time).
   void sample(double timeS, double speedMps, double phiDeg, double psiDeg);
+  /// The next command was sent at `sentS` (a command placed by position: its time is known
+  /// only when the robot gets there): the command interval, and the steady-state window with
+  /// it, end there. Later samples do not count.
+  void endInterval(double sentS);
   MetricResult result() const;
   const MetricWindow& window() const { return window_; }
 

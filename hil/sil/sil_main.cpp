@@ -204,6 +204,12 @@ void lockStep() {
   }
   run.frames.clear();
   run.link->sensorFrames(nextMs, run.frames);
+  // The evaluated command's interval ends with the next command, whenever it goes.
+  const std::vector<uint32_t>& sentMs = run.link->controlCommandSentMs();
+  if (run.metrics && static_cast<int>(sentMs.size()) > run.control->evaluatedCommand + 1) {
+    run.metrics->endInterval(sentMs[static_cast<std::size_t>(run.control->evaluatedCommand) + 1] /
+                             1000.0);
+  }
   for (const protocol::Frame& frame : run.frames) {
     board::link::deliver(frame, nextMs);
   }

@@ -144,5 +144,25 @@ TEST(SilControlMetrics, NeverSettlingIsNullAndTheRmsErrorIsOverTheSteadyStateOnl
   EXPECT_NEAR(*r.phiBandDeg, 1.5, 1e-12);
 }
 
+TEST(SilControlMetrics, TheNextCommandSentEndsTheIntervalAndTheSteadyState) {
+  // A turn placed by position goes at 8 s: the evaluated command's figures end there, and
+  // what the turn does to the speed and the tilt afterwards does not count.
+  ControlMetrics metrics(stepWindow());
+  for (int ms = 0; ms <= 12000; ++ms) {
+    const double t = ms / 1000.0;
+    if (ms == 8000) {
+      metrics.endInterval(8.0);
+    }
+    metrics.sample(t, t <= 8.0 ? 0.2 : 0.1, t <= 8.0 ? 0.0 : 6.0, 0.0);
+  }
+  EXPECT_DOUBLE_EQ(metrics.window().intervalEndS, 8.0);
+  EXPECT_DOUBLE_EQ(metrics.window().steadyToS, 8.0);
+  const MetricResult r = metrics.result();
+  EXPECT_EQ(r.steadySamples, 2001U) << "6.000..8.000 s";
+  EXPECT_NEAR(*r.speedRmsErrorMps, 0.0, 1e-12);
+  EXPECT_NEAR(*r.phiBandDeg, 0.0, 1e-12);
+  ASSERT_TRUE(r.attitudeSettleS.has_value());
+}
+
 }  // namespace
 }  // namespace hil::sil
