@@ -18,8 +18,8 @@ network:
     - {id: bend1, type: bend, angleDeg: 45, direction: down, radiusDiameters: 1.5}
     - {id: cap, type: end}
   segments:
-    - {id: s1, from: launch, to: bend1, lengthM: 2.0, diameterIn: 14}
-    - {id: s2, from: bend1, to: cap, lengthM: 3.0, diameterIn: 14}
+    - {id: s1, from: launch, to: bend1, lengthM: 2.0, diameterIn: 14, filled: false}
+    - {id: s2, from: bend1, to: cap, lengthM: 3.0, diameterIn: 14, filled: false}
 route:
   start: launch
   segments: [s1, s2]

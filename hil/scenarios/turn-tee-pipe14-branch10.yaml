@@ -2,7 +2,8 @@
 # 14-in run, 10-in branch (paper V.B, Fig. 21/22).
 # SPDX-License-Identifier: Apache-2.0
 #
-# Dry pipe: 2 m of 14-in run, a tee whose branch (10 in) leaves to the right, 3 m of branch; the
+# Water-filled pipe: 2 m of 14-in run, a tee whose branch (10 in) leaves to the right, 3 m of
+# branch; the
 # run goes on beyond the tee to a cap. The world lays the branch turn out as a 90-degree arc of
 # 0.75 D (docs/world-model.md); the robot tracks 0.15 m/s and the turn command, with that
 # geometry, goes when it reaches the tee (route distance 2.0 m: the rig stands in for the
@@ -20,9 +21,9 @@ network:
     - {id: branchCap, type: end}
     - {id: runCap, type: end}
   segments:
-    - {id: s1, from: launch, to: tee1.a, lengthM: 2.0, diameterIn: 14}
-    - {id: s2, from: tee1.branch, to: branchCap, lengthM: 3.0, diameterIn: 10}
-    - {id: s3, from: tee1.b, to: runCap, lengthM: 3.0, diameterIn: 14}
+    - {id: s1, from: launch, to: tee1.a, lengthM: 2.0, diameterIn: 14, filled: true}
+    - {id: s2, from: tee1.branch, to: branchCap, lengthM: 3.0, diameterIn: 10, filled: true}
+    - {id: s3, from: tee1.b, to: runCap, lengthM: 3.0, diameterIn: 14, filled: true}
 route:
   start: launch
   segments: [s1, s2]

@@ -2,9 +2,9 @@
 # 15-in run, 15-in branch (paper V.B, Fig. 21/22).
 # SPDX-License-Identifier: Apache-2.0
 #
-# Dry pipe: 2 m of 15-in run, a tee whose branch (15 in) leaves to the left, 3 m of branch; the
-# run goes on beyond the tee to a cap. The world lays the branch turn out as a 90-degree arc of
-# 0.75 D (docs/world-model.md); the robot tracks 0.15 m/s and the turn command, with that
+# Water-filled pipe: 2 m of 15-in run, a tee whose branch (15 in) leaves to the left, 3 m of branch;
+# the run goes on beyond the tee to a cap. The world lays the branch turn out as a 90-degree
+# arc of 0.75 D (docs/world-model.md); the robot tracks 0.15 m/s and the turn command, with that
 # geometry, goes when it reaches the tee (route distance 2.0 m: the rig stands in for the
 # navigator). The azimuth is -90 deg: left, measured from up towards the robot's right. Speed
 # metrics: 5..10 s, in the straight. Asserted in tests/target/test_control_sil.py.
@@ -20,9 +20,9 @@ network:
     - {id: branchCap, type: end}
     - {id: runCap, type: end}
   segments:
-    - {id: s1, from: launch, to: tee1.a, lengthM: 2.0, diameterIn: 15}
-    - {id: s2, from: tee1.branch, to: branchCap, lengthM: 3.0, diameterIn: 15}
-    - {id: s3, from: tee1.b, to: runCap, lengthM: 3.0, diameterIn: 15}
+    - {id: s1, from: launch, to: tee1.a, lengthM: 2.0, diameterIn: 15, filled: true}
+    - {id: s2, from: tee1.branch, to: branchCap, lengthM: 3.0, diameterIn: 15, filled: true}
+    - {id: s3, from: tee1.b, to: runCap, lengthM: 3.0, diameterIn: 15, filled: true}
 route:
   start: launch
   segments: [s1, s2]

@@ -33,11 +33,7 @@ WYES = [FittingCase("wye", d, True, "left", branch_in=b, into_branch=into)
         for d, b in ((14, 10), (22, 14)) for into in (True, False)]
 
 # Measured over seeds 1-20 (docs/control.md, "Over seeds"); the reason each still fails.
-KNOWN_FAILING = {
-    "bend135-left-pipe9-dry-roll90":
-        "2-3 of 20 seeds leave misaligned: a 4-deg rotation error that scales with the angle "
-        "in the dry 9-in pipe only (not the gyro bias: it is the same on every seed)",
-}
+KNOWN_FAILING: dict[str, str] = {}
 
 
 def sweep(tmp_path, case: FittingCase) -> dict:

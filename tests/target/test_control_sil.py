@@ -16,10 +16,10 @@ from conftest import ROOT
 
 SIL = ROOT / "hil" / "pipenav-sil"
 
-# The first move waits for the gyro's start-up calibration (bridges off, at most 2 s; 1.3..1.8 s
+# The first move waits for the gyro's start-up calibration (bridges off, at most 3 s; 1.3..2.4 s
 # in these runs, the body's drop into its sag included: docs/control.md "Gyro bias"): every
 # settle time from the command at 0 s includes it.
-CALIBRATION_WAIT_S = 2.0
+CALIBRATION_WAIT_S = 3.0
 
 # (scenario, Vd m/s) — Table III iterations 1..4.
 TABLE3 = [("table3-1", 0.10), ("table3-2", 0.20), ("table3-3", 0.30), ("table3-4", 0.35)]

@@ -199,7 +199,8 @@ void AttitudeObserver::step(const float accelMps2[3], const float gyroRadPerS[3]
       if (!stale && accelOk_ && rollKnown_ && !pitchHeld_) {
         fuseAccel(accelMps2[0]);
       }
-      if (gyroOk_ && rateQuiet && (stopped || biasLearningInMotion_)) {
+      // The latest good rates (a slot whose step had no new sample reuses them).
+      if (!stale && rateQuiet && (stopped || biasLearningInMotion_)) {
         learnBias(stopped);
       }
       break;

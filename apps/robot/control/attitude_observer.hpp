@@ -54,9 +54,9 @@ class AttitudeObserver {
   /// Slip checks (one per kSlots steps) in a row a wheel must differ from the median before
   /// kWheelSlip is raised: 40 ms.
   static constexpr uint8_t kSlipConfirmSlots = 2;
-  /// Quiet standstill slots whose gyro mean is the start-up bias calibration (0.64 s), in two
+  /// Quiet standstill slots whose gyro mean is the start-up bias calibration (1.28 s), in two
   /// halves whose means must agree.
-  static constexpr uint8_t kBiasCalibrationSlots = 32;
+  static constexpr uint8_t kBiasCalibrationSlots = 64;
   /// Slots (of kSlots steps) the accelerometer gate must stay shut before the estimate is
   /// re-seeded from the accelerometer: 2 s.
   static constexpr uint16_t kGateResetSlots = 100;

@@ -59,7 +59,7 @@ struct MotionControllerConfig {
   float turnTimeMarginS = 3.0f;         ///< bound = 2 x planned duration + this
   float imuLossFaultS = 0.1f;
   /// The first move waits at most this long for the gyro bias calibration, s (< 300).
-  float calibrationWaitS = 2.0f;
+  float calibrationWaitS = 3.0f;
   /// Straight motion with the LQR on for this long before the gyro bias is learnt in motion,
   /// s (< 300): the stabilisation transient is over.
   float biasSettleS = 3.0f;

@@ -348,7 +348,7 @@ TEST(MotionControllerTest, TheFirstMoveWaitsForTheGyroCalibrationAndLearnsTheBia
     ++stillSteps;
     out = c.step(in, kDt);
   }
-  // Still, bridges off, for 32 slots of 4 steps (0.64 s), then it drives with the bias known.
+  // Still, bridges off, for 64 slots of 4 steps (1.28 s), then it drives with the bias known.
   EXPECT_GE(stillSteps, 4 * AttitudeObserver::kBiasCalibrationSlots - 4);
   EXPECT_LE(stillSteps, 4 * AttitudeObserver::kBiasCalibrationSlots + 4);
   EXPECT_EQ(out.phase, MotionPhase::TrackSpeed);
@@ -370,7 +370,7 @@ TEST(MotionControllerTest, ARobotThatCannotStandStillGoesAfterTheCalibrationBoun
     out = c.step(in, kDt);
   }
   EXPECT_FALSE(c.observer().biasCalibrated());
-  EXPECT_EQ(stillSteps, 400) << "calibrationWaitS = 2 s at 5 ms";
+  EXPECT_EQ(stillSteps, 600) << "calibrationWaitS = 3 s at 5 ms";
   EXPECT_EQ(out.phase, MotionPhase::TrackSpeed);
 }
 
