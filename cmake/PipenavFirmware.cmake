@@ -40,6 +40,8 @@ if(PIPENAV_AVR)
   if(NOT PIPENAV_AVRDUDE)
     set(PIPENAV_AVRDUDE avrdude)
   endif()
+  # Debian's interpreter (the python3 on PATH may be another one): scripts/analyze --stack-txt.
+  find_program(PIPENAV_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
   set(PIPENAV_FLASH_PORT "/dev/ttyACM0" CACHE STRING "Serial port of the Arduino Mega 2560 bootloader")
   set(PIPENAV_FLASH_BAUD "115200" CACHE STRING "Bootloader baud rate (stk500v2 on the Mega: 115200)")
 
@@ -54,8 +56,9 @@ if(PIPENAV_AVR)
   endfunction()
 
   # pipenav_avr_image(NAME SOURCES ... LIBRARIES ...)
-  # Links build/<preset>/NAME.elf and writes NAME.hex, NAME.map, NAME.stack.txt (per-function stack use from
-  # -fstack-usage) and prints flash/RAM use. Adds the target `flash` that programs NAME.hex.
+  # Links build/<preset>/NAME.elf and writes NAME.hex, NAME.map, NAME.stack.txt (this image's
+  # functions: frame from -fstack-usage and the disassembly, depth with callees; scripts/analyze
+  # --stack-txt) and prints flash/RAM use. Adds the target `flash` that programs NAME.hex.
   function(pipenav_avr_image name)
     cmake_parse_arguments(IMG "" "" "SOURCES;LIBRARIES" ${ARGN})
     set(out ${CMAKE_BINARY_DIR}/${name})
@@ -70,10 +73,9 @@ if(PIPENAV_AVR)
       COMMAND ${CMAKE_OBJCOPY} -O ihex -R .eeprom $<TARGET_FILE:${name}>
               ${out}.hex
       COMMAND ${AVR_SIZE} --format=avr --mcu=${PIPENAV_MCU} $<TARGET_FILE:${name}>
-      COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
-              -DOUTPUT=${out}.stack.txt
-              -P ${CMAKE_SOURCE_DIR}/cmake/collect_stack_usage.cmake
-      BYPRODUCTS ${out}.hex ${out}.map
+      COMMAND ${PIPENAV_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/analyze --stack-txt ${out}.stack.txt
+              $<TARGET_FILE:${name}>
+      BYPRODUCTS ${out}.hex ${out}.map ${out}.stack.txt
       VERBATIM)
     add_custom_target(flash
       COMMAND ${PIPENAV_AVRDUDE} -c wiring -p m2560 -P ${PIPENAV_FLASH_PORT}

@@ -6,7 +6,7 @@
 // Usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps] [--pty]
 //                       [--uart-in TEXT] [--uart-in-file FILE] [--adc CHANNEL=MILLIVOLTS]...
 //                       [--uart-in-at S] [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S]
-//                       [--profile-from S]
+//                       [--profile-from S] [--time FUNCTION]... [--stack]
 //   --timestamps    prefix each UART0 line with the simulated time in seconds
 //   --uart-in       bytes for UART0's receiver, sent 10 ms after reset (simavr paces them)
 //   --uart-in-file  the bytes of FILE for UART0's receiver, after --uart-in's, the same way
@@ -15,6 +15,12 @@
 //   --mpu6050     an MPU-6050 at rest at TWI address 0x68, data-ready INT on PB4 (robot board)
 //   --encoders    quadrature edges on the robot board's three encoders, per wheel per second
 //   --profile-from  from S seconds on, count the cycles asleep, in each ISR and in the rest
+//   --time        time every run of FUNCTION (an ELF function symbol, mangled or C++ name, e.g.
+//                 __vector_21): cycles from its first instruction until it returns, interrupts
+//                 that land in it included; prints count, min, median, max (scripts/analyze)
+//   --stack       at the end, the stack's depth: the painted high-water mark (the lowest byte
+//                 between _end and RAMEND that no longer holds boot.S's paint) and the lowest SP
+//                 seen after any instruction
 // Exit status: 0 the time limit was reached; 1 the firmware stopped (sleep with interrupts off)
 // or crashed; 2 bad arguments or an unreadable image.
 #include <cxxabi.h>
@@ -23,6 +29,7 @@
 #include <libelf.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdarg>
@@ -61,13 +68,17 @@ constexpr uint32_t kDataSpaceOffset = 0x800000;  // avr-gcc places SRAM at 0x800
                "usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps]"
                " [--pty] [--uart-in TEXT] [--uart-in-file FILE] [--uart-in-at S]"
                " [--adc CHANNEL=MILLIVOLTS]..."
-               " [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S] [--profile-from S]\n",
+               " [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S] [--profile-from S]"
+               " [--time FUNCTION]... [--stack]\n",
                problem);
   std::exit(2);
 }
 
-// Data-space symbols (variables) of the image, from its symbol table.
-std::vector<Symbol> readDataSymbols(const char* path) {
+enum class SymbolKind { Data, Function, Any };
+
+// Symbols of the image from its symbol table: variables in data space, functions in flash, or
+// any symbol (for _end).
+std::vector<Symbol> readSymbols(const char* path, SymbolKind kind) {
   std::vector<Symbol> symbols;
   if (elf_version(EV_CURRENT) == EV_NONE) {
     return symbols;
@@ -86,8 +97,14 @@ std::vector<Symbol> readDataSymbols(const char* path) {
     const size_t count = header.sh_entsize == 0 ? 0 : header.sh_size / header.sh_entsize;
     for (size_t i = 0; data != nullptr && i < count; ++i) {
       GElf_Sym sym;
-      if (gelf_getsym(data, static_cast<int>(i), &sym) == nullptr ||
-          GELF_ST_TYPE(sym.st_info) != STT_OBJECT || sym.st_value < kDataSpaceOffset) {
+      if (gelf_getsym(data, static_cast<int>(i), &sym) == nullptr) {
+        continue;
+      }
+      const bool isData =
+          GELF_ST_TYPE(sym.st_info) == STT_OBJECT && sym.st_value >= kDataSpaceOffset;
+      const bool isFunction =
+          GELF_ST_TYPE(sym.st_info) == STT_FUNC && sym.st_value < kDataSpaceOffset;
+      if ((kind == SymbolKind::Data && !isData) || (kind == SymbolKind::Function && !isFunction)) {
         continue;
       }
       Symbol s;
@@ -96,7 +113,9 @@ std::vector<Symbol> readDataSymbols(const char* path) {
       char* demangled = abi::__cxa_demangle(s.name.c_str(), nullptr, nullptr, &status);
       s.demangled = status == 0 && demangled != nullptr ? demangled : s.name;
       std::free(demangled);
-      s.address = static_cast<uint32_t>(sym.st_value - kDataSpaceOffset);
+      s.address = static_cast<uint32_t>(isData || sym.st_value >= kDataSpaceOffset
+                                            ? sym.st_value - kDataSpaceOffset
+                                            : sym.st_value);
       s.size = static_cast<uint32_t>(sym.st_size);
       symbols.push_back(s);
     }
@@ -261,6 +280,38 @@ void printProfile(const CycleProfile& profile, uint64_t endCycle) {
   }
 }
 
+// Runs of one function, from its entry (the PC at its first instruction) to its return (the SP
+// above the one at entry: `ret` popped the return address). Nested runs (recursion, or an ISR
+// that calls it again) are kept on a stack.
+struct FunctionTimer {
+  std::string name;
+  std::vector<std::pair<uint16_t, uint64_t>> open;  // (SP at entry, cycle at entry)
+  std::vector<uint64_t> runs;                       // cycles of each completed run
+};
+
+void printTimers(const std::vector<FunctionTimer>& timers) {
+  for (const FunctionTimer& t : timers) {
+    std::vector<uint64_t> sorted = t.runs;
+    std::sort(sorted.begin(), sorted.end());
+    const unsigned long long count = sorted.size();
+    unsigned long long total = 0;
+    for (uint64_t c : sorted) {
+      total += c;
+    }
+    std::fprintf(stderr,
+                 "time function=%s count=%llu min_cyc=%llu median_cyc=%llu max_cyc=%llu "
+                 "total_cyc=%llu\n",
+                 t.name.c_str(), count,
+                 count == 0 ? 0ULL : static_cast<unsigned long long>(sorted.front()),
+                 count == 0 ? 0ULL : static_cast<unsigned long long>(sorted[(count - 1) / 2]),
+                 count == 0 ? 0ULL : static_cast<unsigned long long>(sorted.back()), total);
+  }
+}
+
+uint16_t stackPointer(const avr_t* avr) {
+  return static_cast<uint16_t>(avr->data[0x5D] | (avr->data[0x5E] << 8));  // SPL, SPH
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -279,6 +330,8 @@ int main(int argc, char** argv) {
   bool withMpu6050 = false;
   double encoderEdgesPerSecond = 0.0;
   double profileFromS = -1.0;
+  std::vector<std::string> timed;
+  bool reportStack = false;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--seconds" && i + 1 < argc) {
@@ -330,6 +383,10 @@ int main(int argc, char** argv) {
       if (*end != '\0' || profileFromS < 0.0) {
         usage("--profile-from needs a time in seconds >= 0");
       }
+    } else if (arg == "--time" && i + 1 < argc) {
+      timed.emplace_back(argv[++i]);
+    } else if (arg == "--stack") {
+      reportStack = true;
     } else if (arg == "--read" && i + 1 < argc) {
       reads.emplace_back(argv[++i]);
     } else {
@@ -349,7 +406,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "pipenav-simavr: cannot read %s as an AVR ELF image\n", image);
     return 2;
   }
-  const std::vector<Symbol> symbols = readDataSymbols(image);
+  const std::vector<Symbol> symbols = readSymbols(image, SymbolKind::Data);
   std::vector<const Symbol*> wanted;
   for (const std::string& name : reads) {
     const Symbol* found = nullptr;
@@ -363,6 +420,41 @@ int main(int argc, char** argv) {
       return 2;
     }
     wanted.push_back(found);
+  }
+  // Flash word address -> index + 1 of the timer of the function starting there (0: none).
+  std::vector<FunctionTimer> timers;
+  std::vector<uint16_t> timerAt;
+  if (!timed.empty()) {
+    const std::vector<Symbol> functions = readSymbols(image, SymbolKind::Function);
+    timerAt.assign(0x20000, 0);
+    for (const std::string& name : timed) {
+      const Symbol* found = nullptr;
+      for (const Symbol& s : functions) {
+        if (s.name == name || s.demangled == name) {
+          found = &s;
+        }
+      }
+      if (found == nullptr || found->address / 2 >= timerAt.size()) {
+        std::fprintf(stderr, "pipenav-simavr: no function named %s in %s\n", name.c_str(), image);
+        return 2;
+      }
+      if (timerAt[found->address / 2] == 0) {
+        timers.push_back({name, {}, {}});
+        timerAt[found->address / 2] = static_cast<uint16_t>(timers.size());
+      }
+    }
+  }
+  uint32_t stackEnd = 0;  // _end: the first byte the paint covers
+  if (reportStack) {
+    for (const Symbol& s : readSymbols(image, SymbolKind::Any)) {
+      if (s.name == "_end") {
+        stackEnd = s.address;
+      }
+    }
+    if (stackEnd == 0) {
+      std::fprintf(stderr, "pipenav-simavr: no _end symbol in %s for --stack\n", image);
+      return 2;
+    }
   }
 
   avr_t* avr = avr_make_mcu_by_name("atmega2560");
@@ -435,6 +527,7 @@ int main(int argc, char** argv) {
   avr_irq_t* uartInputIrq = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
   std::size_t uartInputSent = 0;
   const bool isProfiling = profileFromS >= 0.0;
+  uint16_t lowestSp = 0x21FF;  // RAMEND: nothing pushed yet
   CycleProfile profile;
   profile.startCycle = static_cast<uint64_t>(profileFromS * 16e6);
   while (avr->cycle < limit) {
@@ -448,6 +541,28 @@ int main(int argc, char** argv) {
     const uint8_t depth = avr->interrupts.running_ptr;
     const int vector = depth == 0 ? -1 : avr->interrupts.running[depth - 1]->vector;
     state = avr_run(avr);
+    if (!timers.empty()) {
+      const uint16_t sp = stackPointer(avr);
+      for (FunctionTimer& t : timers) {
+        while (!t.open.empty() && sp > t.open.back().first) {
+          t.runs.push_back(avr->cycle - t.open.back().second);
+          t.open.pop_back();
+        }
+      }
+      const uint32_t word = avr->pc / 2;
+      if (word < timerAt.size() && timerAt[word] != 0) {
+        FunctionTimer& t = timers[timerAt[word] - 1U];
+        if (t.open.empty() || t.open.back().first != sp) {  // not a loop back to the entry
+          t.open.emplace_back(sp, avr->cycle);
+        }
+      }
+    }
+    if (reportStack) {
+      const uint16_t sp = stackPointer(avr);
+      if (sp < lowestSp && sp >= 0x200) {
+        lowestSp = sp;
+      }
+    }
     if (isProfiling && before >= profile.startCycle) {
       const uint64_t slept = sleptCycles - sleptBefore;
       const uint64_t spent = avr->cycle - before - slept;
@@ -490,6 +605,20 @@ int main(int argc, char** argv) {
   }
   if (isProfiling) {
     printProfile(profile, avr->cycle);
+  }
+  printTimers(timers);
+  if (reportStack) {
+    constexpr uint32_t kRamEnd = 0x21FF;
+    constexpr uint8_t kStackPaint = 0xC5;  // kernel::port::boot::kStackPaint
+    uint32_t lowestUsed = kRamEnd + 1;
+    for (uint32_t a = stackEnd; a <= kRamEnd; ++a) {
+      if (avr->data[a] != kStackPaint) {
+        lowestUsed = a;
+        break;
+      }
+    }
+    std::fprintf(stderr, "stack painted_bytes=%u used_bytes=%u sp_min_used_bytes=%u\n",
+                 kRamEnd + 1 - stackEnd, kRamEnd + 1 - lowestUsed, kRamEnd - lowestSp);
   }
   printLogRepeats();
   const char* stateName = state == cpu_Crashed ? "crashed"
