@@ -27,6 +27,20 @@ void startTick(TickHandler handler);
 /// Differences of two readings are exact while they are shorter than that. ISR-safe.
 uint32_t cycles();
 
+/// Cycle-counter windows of 65536 cycles (4.096 ms at 16 MHz) since reset, modulo 256: bits
+/// 16..23 of cycles(), read in one byte without a lock, so cheap enough for every edge of an
+/// interrupt source that limits its own rate (drivers/encoder/edge_guard.hpp). It advances in
+/// the cycle counter's overflow interrupt on the AVR: an ISR that runs back to back with
+/// higher priority can hold it still, which only makes a rate limit trip sooner. ISR-safe.
+#if defined(__AVR__)
+namespace detail {
+extern volatile uint16_t cycleCounterHigh;  // bits 16..31 of cycles(), Timer1's overflows
+}  // namespace detail
+inline uint8_t cycleWindow() { return static_cast<uint8_t>(detail::cycleCounterHigh); }
+#else
+uint8_t cycleWindow();
+#endif
+
 /// Disables interrupts and returns the previous state for restoreInterrupts(). ISR-safe.
 uint8_t lockInterrupts();
 /// Restores the interrupt state returned by lockInterrupts(). ISR-safe.

@@ -129,13 +129,18 @@ uint16_t SchedulerCore::dispatch() {
         dispatchMaxCycles_ = dispatchLastCycles_;
       }
       dispatchTotalCycles_ += dispatchLastCycles_;
-      // The watchdog is fed only after a tick pass in which every released task completed
-      // before its next release. A hung task, or misses that persist for the watchdog
-      // timeout, reset the MCU.
+      // The watchdog is fed only after kWatchdogCleanPasses tick passes in a row in which
+      // every released task completed before its next release. A hung task, or misses that
+      // recur for the watchdog timeout, reset the MCU.
       if (missedThisPass_) {
-        saturatingIncrement(watchdogWithheld_);
-      } else {
+        cleanPasses_ = 0;
+      } else if (cleanPasses_ < kWatchdogCleanPasses) {
+        ++cleanPasses_;
+      }
+      if (cleanPasses_ == kWatchdogCleanPasses) {
         port::watchdogFeed();
+      } else {
+        saturatingIncrement(watchdogWithheld_);
       }
       isPassBusy_ = false;
     }

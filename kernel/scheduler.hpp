@@ -34,7 +34,8 @@ struct TaskStats {
 struct KernelStats {
   uint32_t ticks;                ///< tick interrupts since start()
   uint16_t tickOverruns;         ///< ticks that found the previous tick's work unfinished
-  uint16_t watchdogWithheld;     ///< tick passes after which the watchdog was not fed
+  uint16_t watchdogWithheld;     ///< tick passes after which the watchdog was not fed (a
+                                 ///< miss and the kWatchdogCleanPasses passes after it)
   uint32_t dispatchLastCycles;   ///< kernel time of the latest tick pass, tasks excluded
   uint32_t dispatchMaxCycles;    ///< worst kernel time of a tick pass, tasks excluded
   uint32_t dispatchTotalCycles;  ///< sum over all tick passes (for the mean)
@@ -59,6 +60,11 @@ class SchedulerCore {
   /// Watchdog timeout armed by start(): a hung task or a persistent deadline miss resets the
   /// MCU after this long.
   static constexpr uint16_t kWatchdogTimeoutMs = 250;
+  /// After a tick pass with a deadline miss the watchdog is fed again only after this many
+  /// consecutive passes without one: an isolated miss costs 100 ms without feeding (less than
+  /// the timeout), misses that recur within 100 passes for the timeout reset the MCU (feeding
+  /// on every clean pass in between would keep a part that misses every few ticks alive).
+  static constexpr uint8_t kWatchdogCleanPasses = 100;
 
   SchedulerCore(const TaskSpec* specs, TaskRuntime* runtime, uint8_t count);
 
@@ -112,6 +118,7 @@ class SchedulerCore {
   volatile uint16_t tickOverruns_ = 0;
   uint32_t ticksDispatched_ = 0;  // dispatcher side: tick passes done
   uint16_t watchdogWithheld_ = 0;
+  uint8_t cleanPasses_ = kWatchdogCleanPasses;  // passes without a miss since the last miss
   uint32_t dispatchLastCycles_ = 0;
   uint32_t dispatchMaxCycles_ = 0;
   uint32_t dispatchTotalCycles_ = 0;

@@ -163,6 +163,13 @@ void takeMotionCommand() {
 // wheel PIDs, the phase logic), motors out. Idle keeps the bridges disarmed.
 void controlTask() {
   takeMotionCommand();
+  // An encoder edge source masked for a storm (docs/kernel.md, "Interrupt storms"): its counts
+  // are not to be trusted, so the command falls back to Idle, whose step disarms the bridges,
+  // and stays there until a new command after the source is back.
+  if (board::serviceEncoderGuards() && motionCommand.phase != robot::MotionPhase::Idle) {
+    motionCommand = {robot::MotionPhase::Idle, 0.0f, 0.0f, 0.0f};
+    controller.commandIsNew();
+  }
   const uint32_t now = kernel::port::cycles();
   const int32_t counts[3] = {board::Encoder1::count(), board::Encoder2::count(),
                              board::Encoder3::count()};
@@ -243,6 +250,11 @@ void formatDeviceLines(common::TextBuffer& out, uint8_t index) {
     out.append(" encoder_invalid=").appendUnsigned(board::Encoder1::invalidTransitions());
     out.append(',').appendUnsigned(board::Encoder2::invalidTransitions());
     out.append(',').appendUnsigned(board::Encoder3::invalidTransitions());
+    uint16_t storms = 0;  // all edge sources together
+    for (uint8_t source = 0; source < board::kEncoderEdgeSources; ++source) {
+      storms = static_cast<uint16_t>(storms + board::encoderStorms(source));
+    }
+    out.appendField("encoder_storms", storms);
     out.append(" pump=").append(pump.sequencer().isRunning() ? "running" : "idle");
     appendSensor(out, "battery_v", battery, 2);
   } else {

@@ -65,6 +65,11 @@ using Encoder1 = drivers::QuadratureEncoder<host::FakePin<11>, host::FakePin<12>
 using Encoder2 = drivers::QuadratureEncoder<host::FakePin<13>, host::FakePin<14>>;
 using Encoder3 = drivers::QuadratureEncoder<host::FakePin<15>, host::FakePin<16>>;
 constexpr float kEncoderCountsPerWheelRev = 64.0f * 19.0f;
+/// The fake encoders have no edge interrupts, so no storm to guard against (the AVR board's
+/// encoder guards: boards/robot_mega2560/board.hpp); the same four sources are reported.
+constexpr uint8_t kEncoderEdgeSources = 4;
+inline bool serviceEncoderGuards() { return false; }
+inline uint8_t encoderStorms(uint8_t) { return 0; }
 
 using Motor1 = drivers::DcMotor<host::FakePwmChannel<1, 799>, host::FakePin<21>, host::FakePin<22>>;
 using Motor2 = drivers::DcMotor<host::FakePwmChannel<2, 799>, host::FakePin<23>, host::FakePin<24>>;

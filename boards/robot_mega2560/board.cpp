@@ -4,16 +4,52 @@
 
 #include <avr/interrupt.h>
 
+#include "kernel/port.hpp"
+
 PN_AVR_USART_ISRS(0, board::ConsoleUart)
 PN_AVR_ADC_ISR(board::Adc)
 PN_AVR_TWI_ISR(board::ImuTwi)
 
+namespace board {
+namespace {
+
+// One guard per edge vector: each A channel's INTn, and port K's pin-change group for the three B
+// channels together (docs/kernel.md, "Interrupt storms").
+drivers::EdgeRateGuard encoderGuards[kEncoderEdgeSources] = {
+    {kEncoderChannelMaxEdgesPerWindow, kEncoderStormHoldOffWindows},
+    {kEncoderChannelMaxEdgesPerWindow, kEncoderStormHoldOffWindows},
+    {kEncoderChannelMaxEdgesPerWindow, kEncoderStormHoldOffWindows},
+    {3 * kEncoderChannelMaxEdgesPerWindow, kEncoderStormHoldOffWindows}};
+
+template <uint8_t kInt>
+void enableEncoderInterrupt() {
+  avr::ExternalInterrupt<kInt>::enable(avr::Sense::AnyEdge);
+}
+
+void enableEncoderPinChanges() {
+  avr::PinChangeGroup<2>::enablePins(Encoder1B::kMask | Encoder2B::kMask | Encoder3B::kMask);
+}
+
+}  // namespace
+}  // namespace board
+
 // Channel A of each encoder has its own edge interrupt; the three B channels share port K's
-// pin-change vector, which lets every encoder look (an unchanged one decodes to no step).
-PN_AVR_EXTINT_ISR(4, board::Encoder1::onEdgeIsr)
-PN_AVR_EXTINT_ISR(5, board::Encoder2::onEdgeIsr)
-PN_AVR_EXTINT_ISR(3, board::Encoder3::onEdgeIsr)
+// pin-change vector, which lets every encoder look (an unchanged one decodes to no step). A
+// source that storms is masked at once, before it decodes the edge.
+#define PN_ENCODER_A_ISR(n, guard, Encoder)                                \
+  ISR(INT##n##_vect) {                                                     \
+    if (!board::encoderGuards[guard].admit(kernel::port::cycleWindow())) { \
+      avr::ExternalInterrupt<n>::disable();                                \
+    }                                                                      \
+    Encoder::onEdgeIsr();                                                  \
+  }
+PN_ENCODER_A_ISR(4, 0, board::Encoder1)
+PN_ENCODER_A_ISR(5, 1, board::Encoder2)
+PN_ENCODER_A_ISR(3, 2, board::Encoder3)
 ISR(PCINT2_vect) {
+  if (!board::encoderGuards[3].admit(kernel::port::cycleWindow())) {
+    avr::PinChangeGroup<2>::disableGroup();
+  }
   board::Encoder1::onEdgeIsr();
   board::Encoder2::onEdgeIsr();
   board::Encoder3::onEdgeIsr();
@@ -53,14 +89,37 @@ void initialize(int, char**) {
   Encoder1::initialize();
   Encoder2::initialize();
   Encoder3::initialize();
-  avr::ExternalInterrupt<4>::enable(avr::Sense::AnyEdge);
-  avr::ExternalInterrupt<5>::enable(avr::Sense::AnyEdge);
-  avr::ExternalInterrupt<3>::enable(avr::Sense::AnyEdge);
-  avr::PinChangeGroup<2>::enablePins(Encoder1B::kMask | Encoder2B::kMask | Encoder3B::kMask);
+  enableEncoderInterrupt<4>();
+  enableEncoderInterrupt<5>();
+  enableEncoderInterrupt<3>();
+  enableEncoderPinChanges();
 
   Adc::initialize(kAdcChannels);
   sei();
 }
+
+bool serviceEncoderGuards() {
+  const uint8_t window = kernel::port::cycleWindow();
+  if (encoderGuards[0].retry(window)) {
+    enableEncoderInterrupt<4>();
+  }
+  if (encoderGuards[1].retry(window)) {
+    enableEncoderInterrupt<5>();
+  }
+  if (encoderGuards[2].retry(window)) {
+    enableEncoderInterrupt<3>();
+  }
+  if (encoderGuards[3].retry(window)) {
+    enableEncoderPinChanges();
+  }
+  bool isAnyTripped = false;
+  for (const drivers::EdgeRateGuard& guard : encoderGuards) {
+    isAnyTripped = isAnyTripped || guard.isTripped();
+  }
+  return isAnyTripped;
+}
+
+uint8_t encoderStorms(uint8_t source) { return encoderGuards[source].trips(); }
 
 void enableRadioInterrupt() {
   RadioIrq::setInput();

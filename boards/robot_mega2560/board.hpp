@@ -13,6 +13,7 @@
 #include "drivers/avr/twi.hpp"
 #include "drivers/avr/usart.hpp"
 #include "drivers/cc1200/cc1200.hpp"
+#include "drivers/encoder/edge_guard.hpp"
 #include "drivers/encoder/quadrature.hpp"
 #include "drivers/motor/dc_motor.hpp"
 #include "drivers/mpu6050/mpu6050.hpp"
@@ -93,6 +94,20 @@ void enableImuInterrupt();
 using Encoder1 = drivers::QuadratureEncoder<Encoder1A, Encoder1B>;
 using Encoder2 = drivers::QuadratureEncoder<Encoder2A, Encoder2B>;
 using Encoder3 = drivers::QuadratureEncoder<Encoder3A, Encoder3B>;
+/// Interrupt-storm limits of the encoder edges (docs/kernel.md, "Interrupt storms"). The motor
+/// runs free at about 10,000 rpm (Pololu 37D, 12 V): 16 cycles per channel per revolution, two
+/// edges each, 5,333 edges/s on one channel. Twice that is more than a channel can make: 44
+/// edges in a 4.096-ms window (10,742/s). A tripped source stays masked 122 windows (0.5 s).
+constexpr uint8_t kEncoderChannelMaxEdgesPerWindow = 44;
+constexpr uint8_t kEncoderStormHoldOffWindows = 122;
+/// Guarded edge sources: INT4 (encoder 1 A), INT5 (2 A), INT3 (3 A), PCINT2 (the B channels).
+constexpr uint8_t kEncoderEdgeSources = 4;
+/// Task context, periodically: unmasks a stormed source after its hold-off. True while any
+/// source is masked (its counts are not to be trusted: the app keeps the motors off).
+bool serviceEncoderGuards();
+/// Storms seen on edge source `source` (0..3, as above) since boot, saturating at 255.
+uint8_t encoderStorms(uint8_t source);
+
 /// 64 counts per motor revolution (both edges of both channels) x 19:1 gearbox; the world model
 /// uses the same figures (hil/sim/params/robot.yaml).
 constexpr float kEncoderCountsPerWheelRev = 64.0f * 19.0f;

@@ -45,6 +45,8 @@ class PinChangeGroup {
     PCIFR = _BV(G);
     PCICR |= _BV(G);
   }
+  /// Masks the whole group at once (its pin masks stay): ISR-safe, one instruction.
+  static void disableGroup() { PCICR &= static_cast<uint8_t>(~_BV(G)); }
   static void disablePins(uint8_t mask) {
     maskRegister() &= static_cast<uint8_t>(~mask);
     if (maskRegister() == 0) {

@@ -16,7 +16,7 @@ class QuadratureDecoder {
  public:
   /// Feeds the channel levels after an edge. ISR context. Inline so that the ISR calls no
   /// function and saves only the registers it uses.
-  void onEdge(bool channelA, bool channelB) {
+  __attribute__((always_inline)) void onEdge(bool channelA, bool channelB) {
     const uint8_t next = static_cast<uint8_t>((channelA ? 2U : 0U) | (channelB ? 1U : 0U));
     // Steps between positions on the Gray cycle 00 -> 10 -> 11 -> 01 (A leading B): 1 is a
     // forward edge, 3 a backward one, 2 a jump over a lost edge, 0 no change.
@@ -40,7 +40,7 @@ class QuadratureDecoder {
 
  private:
   /// Position 0..3 of a state (A << 1) | B on the forward cycle 00, 10, 11, 01.
-  static uint8_t cyclePosition(uint8_t state) {
+  __attribute__((always_inline)) static uint8_t cyclePosition(uint8_t state) {
     // Gray-to-binary of (B << 1) | A: 00 -> 0, 10 -> 1, 11 -> 2, 01 -> 3.
     const uint8_t gray = static_cast<uint8_t>(((state & 1U) << 1) | (state >> 1));
     return static_cast<uint8_t>(gray ^ (gray >> 1));
@@ -104,8 +104,11 @@ class QuadratureEncoder {
     PinB::setInputPullUp();
     decoder_.reset(PinA::read(), PinB::read());
   }
-  /// Edge ISR body for either channel. ISR context only.
-  static void onEdgeIsr() { decoder_.onEdge(PinA::read(), PinB::read()); }
+  /// Edge ISR body for either channel. ISR context only; always inlined into the vector, which
+  /// then saves only the registers it uses.
+  __attribute__((always_inline)) static void onEdgeIsr() {
+    decoder_.onEdge(PinA::read(), PinB::read());
+  }
   /// Count since start, read atomically. Task context.
   static int32_t count() {
     kernel::CriticalSection lock;

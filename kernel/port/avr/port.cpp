@@ -24,9 +24,13 @@ constexpr uint8_t kTickCompare = static_cast<uint8_t>(F_CPU / 64UL / 1000UL - 1U
 static_assert(F_CPU / 64UL % 1000UL == 0, "the tick must divide the CPU clock exactly");
 
 TickHandler tickHandler = nullptr;
-volatile uint16_t cycleCounterHigh = 0;
 
 }  // namespace
+
+namespace detail {
+volatile uint16_t cycleCounterHigh = 0;
+}  // namespace detail
+using detail::cycleCounterHigh;
 
 void startTick(TickHandler handler) {
   tickHandler = handler;  // Timer1, the cycle counter, runs since boot (boot.S)
@@ -102,5 +106,6 @@ void resetNow() {
 ISR(TIMER0_COMPA_vect) { kernel::port::tickHandler(); }
 
 ISR(TIMER1_OVF_vect) {
-  kernel::port::cycleCounterHigh = static_cast<uint16_t>(kernel::port::cycleCounterHigh + 1);
+  kernel::port::detail::cycleCounterHigh =
+      static_cast<uint16_t>(kernel::port::detail::cycleCounterHigh + 1);
 }

@@ -44,6 +44,8 @@ void startTick(TickHandler handler) { state.tickHandler = handler; }
 
 uint32_t cycles() { return static_cast<uint32_t>(state.cycles); }
 
+uint8_t cycleWindow() { return static_cast<uint8_t>(state.cycles >> 16); }
+
 uint8_t lockInterrupts() {
   interruptLock().lock();
   return 0;

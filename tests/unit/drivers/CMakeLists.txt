@@ -4,9 +4,10 @@
 # CC1200: codecs, exact bus bytes against the SPI mock, behaviour against the fake.
 pipenav_add_gtest(cc1200_test SOURCES cc1200_test.cpp LIBRARIES pipenav_drivers_host)
 
-# Encoders, motors, pump, analog sensors: logic and thin shells over host fakes.
+# Encoders and their storm guard, motors, pump, analog sensors: logic and thin shells over host fakes.
 pipenav_add_gtest(drivers_test
-  SOURCES quadrature_test.cpp dc_motor_test.cpp micro_pump_test.cpp sensor_channel_test.cpp
+  SOURCES quadrature_test.cpp edge_guard_test.cpp dc_motor_test.cpp micro_pump_test.cpp
+          sensor_channel_test.cpp
   LIBRARIES pipenav_drivers)
 
 # The AVR side with the firmware's compiler and flags: each driver instantiated over the

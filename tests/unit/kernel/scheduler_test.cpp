@@ -51,6 +51,21 @@ void hangOnceTask() {
   }
 }
 
+// 1.5 ms of work on every 20th run, nothing on the others: a miss every 20 ticks, clean passes
+// between them (what an encoder storm did to the robot image, issue 10).
+uint32_t intermittentRuns = 0;
+void intermittentlyLateTask() {
+  if (++intermittentRuns % 20 == 0) {
+    host::advanceCycles(kCyclesPerTick + kCyclesPerTick / 2);
+  }
+}
+// Late once, on its 50th run.
+void lateOnceTask() {
+  if (++intermittentRuns == 50) {
+    host::advanceCycles(kCyclesPerTick + kCyclesPerTick / 2);
+  }
+}
+
 class SchedulerTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -202,6 +217,32 @@ TEST_F(SchedulerTest, PersistentDeadlineMissesStarveTheWatchdog) {
   EXPECT_GT(scheduler.taskStats(0).deadlineMisses, 100U);
   EXPECT_GT(scheduler.kernelStats().watchdogWithheld, 100U);
   EXPECT_GT(scheduler.kernelStats().tickOverruns, 100U);
+}
+
+TEST_F(SchedulerTest, MissesBetweenCleanPassesStillStarveTheWatchdog) {
+  intermittentRuns = 0;
+  const kernel::TaskSpec tasks[] = {{"late", &intermittentlyLateTask, 1, 0, 2000}};
+  kernel::Scheduler<1> scheduler(tasks);
+  scheduler.start();
+  // 19 clean passes between misses: fewer than kWatchdogCleanPasses, so never fed again.
+  tickAndDispatch(scheduler, 400);
+  EXPECT_TRUE(host::hasWatchdogExpired());
+  EXPECT_GE(scheduler.taskStats(0).deadlineMisses, 15U);
+  EXPECT_EQ(host::watchdogFeeds(), 19U) << "fed only before the first miss";
+}
+
+TEST_F(SchedulerTest, AnIsolatedMissWithholdsTheWatchdogBrieflyWithoutAReset) {
+  intermittentRuns = 0;
+  const kernel::TaskSpec tasks[] = {{"late", &lateOnceTask, 1, 0, 2000}};
+  kernel::Scheduler<1> scheduler(tasks);
+  scheduler.start();
+  tickAndDispatch(scheduler, 1000);
+  EXPECT_FALSE(host::hasWatchdogExpired());
+  EXPECT_EQ(scheduler.taskStats(0).deadlineMisses, 1U);
+  // The late pass, its catch-up pass and the clean passes until 100 in a row withheld it.
+  const uint16_t withheld = scheduler.kernelStats().watchdogWithheld;
+  EXPECT_GE(withheld, kernel::SchedulerCore::kWatchdogCleanPasses);
+  EXPECT_LE(withheld, kernel::SchedulerCore::kWatchdogCleanPasses + 2U);
 }
 
 TEST_F(SchedulerTest, HungTaskLetsTheWatchdogExpire) {
