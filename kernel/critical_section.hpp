@@ -13,8 +13,10 @@ namespace kernel {
 /// cycle inside delays the tick and the radio interrupt. ISR-safe.
 class CriticalSection {
  public:
-  CriticalSection() : saved_(port::lockInterrupts()) {}
-  ~CriticalSection() { port::restoreInterrupts(saved_); }
+  // Always inlined: -Os would otherwise make the constructor a call (and an ISR that calls a
+  // function saves every call-clobbered register).
+  __attribute__((always_inline)) CriticalSection() : saved_(port::lockInterrupts()) {}
+  __attribute__((always_inline)) ~CriticalSection() { port::restoreInterrupts(saved_); }
   CriticalSection(const CriticalSection&) = delete;
   CriticalSection& operator=(const CriticalSection&) = delete;
 

@@ -25,7 +25,17 @@ void startTick(TickHandler handler);
 /// Free-running cycle counter (62.5 ns per count at 16 MHz), running from reset (before the
 /// tick starts), wraps after 2^32 cycles (268 s).
 /// Differences of two readings are exact while they are shorter than that. ISR-safe.
+/// Inline on the AVR (kernel/port/avr/interrupts.hpp): the dispatcher reads it four times a
+/// pass, and a call would cost as much as the read.
+#if defined(__AVR__)
+inline uint32_t cycles();
+/// The low 16 bits of cycles(), for intervals known to be shorter than 65536 cycles (4.096 ms):
+/// a third of the cost (no overflow check). ISR-safe.
+inline uint16_t cycles16();
+#else
 uint32_t cycles();
+inline uint16_t cycles16() { return static_cast<uint16_t>(cycles()); }
+#endif
 
 /// Cycle-counter windows of 65536 cycles (4.096 ms at 16 MHz) since reset, modulo 256: bits
 /// 16..23 of cycles(), read in one byte without a lock, so cheap enough for every edge of an

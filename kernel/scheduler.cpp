@@ -25,19 +25,25 @@ void tickIsr() { SchedulerCore::active()->onTick(); }
 
 }  // namespace
 
-SchedulerCore::SchedulerCore(const TaskSpec* specs, TaskRuntime* runtime, uint8_t count)
-    : specs_(specs), runtime_(runtime), count_(count) {}
+SchedulerCore::SchedulerCore(const TaskSpec* specs, TaskRuntime* runtime, uint16_t* nextRelease,
+                             uint8_t count)
+    : specs_(specs), runtime_(runtime), nextRelease_(nextRelease), count_(count) {}
 
 void SchedulerCore::start() {
   PN_ASSERT(1, count_ >= 1 && count_ <= kMaxTasks);
+  earliestRelease_ = 0;  // the first pass looks at the whole table
   for (uint8_t i = 0; i < count_; ++i) {
     PN_ASSERT(3, specs_[i].run != nullptr);
-    runtime_[i].countdownTicks = specs_[i].offsetTicks;
+    nextRelease_[i] = specs_[i].offsetTicks;  // ticks count from 0
   }
   ticks_ = 0;
   active_ = this;
   port::watchdogStart(kWatchdogTimeoutMs);
   port::startTick(&tickIsr);
+}
+
+inline bool SchedulerCore::hasPendingWork() const {
+  return ticks_ != ticksDispatched_ || eventMask_ != 0;
 }
 
 void SchedulerCore::run() {
@@ -49,9 +55,10 @@ void SchedulerCore::run() {
     } else {
       // The window ends after the waking interrupt's ISR has returned: the ISR is counted as
       // idle (docs/kernel.md says why and how large that is).
-      const uint32_t sleepStart = port::cycles();
+      // The tick wakes it within 1 ms, so 16 bits of the cycle counter hold the window.
+      const uint16_t sleepStart = port::cycles16();
       port::sleepUntilInterrupt();
-      idleTotalCycles_ += port::cycles() - sleepStart;  // task context only, like its reader
+      idleTotalCycles_ += static_cast<uint16_t>(port::cycles16() - sleepStart);  // task context
     }
   }
 }
@@ -75,8 +82,6 @@ void SchedulerCore::signal(uint8_t index) {
   CriticalSection lock;
   eventMask_ = static_cast<uint16_t>(eventMask_ | (1U << index));
 }
-
-bool SchedulerCore::hasPendingWork() const { return ticks_ != ticksDispatched_ || eventMask_ != 0; }
 
 uint16_t SchedulerCore::dispatch() {
   uint16_t taskRuns = 0;
@@ -103,23 +108,11 @@ uint16_t SchedulerCore::dispatch() {
     taskCyclesThisPass_ = 0;
     missedThisPass_ = false;
     const uint32_t releaseTick = ticksDispatched_;  // ticks count from 0
-    for (uint8_t i = 0; i < count_; ++i) {
-      const TaskSpec& spec = specs_[i];
-      TaskRuntime& rt = runtime_[i];
-      bool isReleased = false;
-      if (hasTick && spec.periodTicks != 0) {
-        if (rt.countdownTicks == 0) {
-          isReleased = true;
-          rt.countdownTicks = static_cast<uint16_t>(spec.periodTicks - 1);
-        } else {
-          --rt.countdownTicks;
-        }
-      }
-      if (isReleased || (events & (1U << i)) != 0) {
-        runTask(i, releaseTick, isReleased);
-        ++taskRuns;
-      }
-    }
+    // Wrap-safe "releaseTick >= earliestRelease_" (ticks wrap after 49 days).
+    const bool isAnyDue = hasTick && static_cast<int32_t>(releaseTick - earliestRelease_) >= 0;
+    if (isAnyDue || events != 0) {
+      releaseAndRun(releaseTick, isAnyDue, events, taskRuns);  // a tick pass with nothing due
+    }                                                          // skips the table
 
     if (hasTick) {
       ++ticksDispatched_;
@@ -147,9 +140,12 @@ uint16_t SchedulerCore::dispatch() {
   }
 }
 
-void SchedulerCore::runTask(uint8_t index, uint32_t releaseTick, bool isPeriodicRelease) {
-  const TaskSpec& spec = specs_[index];
-  TaskStats& stats = runtime_[index].stats;
+// Called from one place only, so inlined there (no call with a 32-bit argument per run).
+__attribute__((always_inline)) inline void SchedulerCore::runTask(const TaskSpec& spec,
+                                                                  TaskRuntime& rt,
+                                                                  uint32_t releaseTick,
+                                                                  bool isPeriodicRelease) {
+  TaskStats& stats = rt.stats;
   const uint32_t begin = port::cycles();
   spec.run();
   const uint32_t elapsed = port::cycles() - begin;
@@ -178,6 +174,51 @@ void SchedulerCore::runTask(uint8_t index, uint32_t releaseTick, bool isPeriodic
     if (ticksNow - releaseTick > spec.periodTicks) {
       saturatingIncrement(stats.deadlineMisses);
       missedThisPass_ = true;
+    }
+  }
+}
+
+// Runs, in table order, the tasks released at `releaseTick` (if `hasTick`) and the signalled
+// ones, and moves the released ones' next release and earliestRelease_ on. First a tight scan
+// of the 16-bit release ticks makes a mask of the released tasks (the scan is most of the
+// dispatcher's cost per pass, so it touches 2 bytes of RAM and one word of the table per task),
+// then the runs, timed inline. A pass without a due release only runs the signalled tasks.
+void SchedulerCore::releaseAndRun(uint32_t releaseTick, bool hasTick, uint16_t events,
+                                  uint16_t& taskRuns) {
+  uint16_t released = 0;
+  if (hasTick) {
+    const uint16_t tick = static_cast<uint16_t>(releaseTick);
+    uint16_t soonest = UINT16_MAX;  // ticks to the soonest next release, >= 1
+    const TaskSpec* spec = specs_;
+    uint16_t* next = nextRelease_;
+    uint16_t bit = 1U;
+    for (uint8_t i = count_; i != 0; --i, ++spec, ++next, bit = static_cast<uint16_t>(bit << 1)) {
+      const uint16_t period = spec->periodTicks;
+      if (period == 0) {
+        continue;
+      }
+      uint16_t release = *next;
+      if (release == tick) {
+        released = static_cast<uint16_t>(released | bit);
+        release = static_cast<uint16_t>(release + period);
+        *next = release;
+      }
+      const uint16_t ahead = static_cast<uint16_t>(release - tick);
+      if (ahead < soonest) {
+        soonest = ahead;
+      }
+    }
+    // Without a periodic task, 65535 ticks on: the signalled tasks still run on their events.
+    earliestRelease_ = releaseTick + soonest;
+  }
+  uint16_t toRun = static_cast<uint16_t>(released | events);
+  const TaskSpec* spec = specs_;
+  TaskRuntime* rt = runtime_;
+  for (uint16_t bit = 1U; toRun != 0; ++spec, ++rt, bit = static_cast<uint16_t>(bit << 1)) {
+    if ((toRun & bit) != 0) {
+      toRun = static_cast<uint16_t>(toRun & ~bit);
+      runTask(*spec, *rt, releaseTick, (released & bit) != 0);
+      ++taskRuns;
     }
   }
 }

@@ -50,7 +50,6 @@ struct KernelStats {
 /// Per-task bookkeeping the scheduler keeps in RAM beside the const table.
 struct TaskRuntime {
   TaskStats stats;
-  uint16_t countdownTicks;  ///< ticks left until the next release
 };
 
 /// The scheduler proper, independent of the table size. Use Scheduler<N>.
@@ -66,7 +65,7 @@ class SchedulerCore {
   /// on every clean pass in between would keep a part that misses every few ticks alive).
   static constexpr uint8_t kWatchdogCleanPasses = 100;
 
-  SchedulerCore(const TaskSpec* specs, TaskRuntime* runtime, uint8_t count);
+  SchedulerCore(const TaskSpec* specs, TaskRuntime* runtime, uint16_t* nextRelease, uint8_t count);
 
   /// Makes this the active scheduler, zeroes the tick count, arms the watchdog and starts the
   /// tick. Call once per image (host tests call it once per scheduler they make).
@@ -102,11 +101,15 @@ class SchedulerCore {
   static SchedulerCore* active() { return active_; }
 
  private:
-  void runTask(uint8_t index, uint32_t releaseTick, bool isPeriodicRelease);
+  void runTask(const TaskSpec& spec, TaskRuntime& rt, uint32_t releaseTick, bool isPeriodicRelease);
+  void releaseAndRun(uint32_t releaseTick, bool hasTick, uint16_t events, uint16_t& taskRuns);
   bool hasPendingWork() const;
 
   const TaskSpec* specs_;
   TaskRuntime* runtime_;
+  // Low 16 bits of each task's next periodic release tick, in an array of their own so that the
+  // release scan walks 2 bytes per task (periods are 16-bit, so the comparisons wrap safely).
+  uint16_t* nextRelease_;
   uint8_t count_;
 
   volatile uint16_t eventMask_ = 0;   // bit i: task i signalled
@@ -117,6 +120,9 @@ class SchedulerCore {
   volatile uint8_t ticksDuringPass_ = 0;
   volatile uint16_t tickOverruns_ = 0;
   uint32_t ticksDispatched_ = 0;  // dispatcher side: tick passes done
+  // The earliest nextReleaseTick of all periodic tasks: a tick pass before it with no event
+  // has nothing to run and skips the table (most passes of a table with long periods).
+  uint32_t earliestRelease_ = 0;
   uint16_t watchdogWithheld_ = 0;
   uint8_t cleanPasses_ = kWatchdogCleanPasses;  // passes without a miss since the last miss
   uint32_t dispatchLastCycles_ = 0;
@@ -139,10 +145,12 @@ class Scheduler : public SchedulerCore {
   static_assert(N >= 1 && N <= SchedulerCore::kMaxTasks, "1..16 tasks");
 
  public:
-  explicit Scheduler(const TaskSpec (&specs)[N]) : SchedulerCore(specs, runtime_, N) {}
+  explicit Scheduler(const TaskSpec (&specs)[N])
+      : SchedulerCore(specs, runtime_, nextRelease_, N) {}
 
  private:
   TaskRuntime runtime_[N] = {};
+  uint16_t nextRelease_[N] = {};
 };
 
 }  // namespace kernel

@@ -6,7 +6,7 @@
 // Usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps] [--pty]
 //                       [--uart-in TEXT] [--uart-in-file FILE] [--adc CHANNEL=MILLIVOLTS]...
 //                       [--uart-in-at S] [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S]
-//                       [--profile-from S] [--time FUNCTION]... [--stack]
+//                       [--profile-from S] [--time FUNCTION]... [--hot N] [--stack]
 //   --timestamps    prefix each UART0 line with the simulated time in seconds
 //   --uart-in       bytes for UART0's receiver, sent 10 ms after reset (simavr paces them)
 //   --uart-in-file  the bytes of FILE for UART0's receiver, after --uart-in's, the same way
@@ -18,6 +18,8 @@
 //   --time        time every run of FUNCTION (an ELF function symbol, mangled or C++ name, e.g.
 //                 __vector_21): cycles from its first instruction until it returns, interrupts
 //                 that land in it included; prints count, min, median, max (scripts/analyze)
+//   --hot N       at the end, the N functions that took the most cycles awake, by the PC each
+//                 instruction ran at (interrupt handlers' cycles where they ran), with shares
 //   --stack       at the end, the stack's depth: the painted high-water mark (the lowest byte
 //                 between _end and RAMEND that no longer holds boot.S's paint) and the lowest SP
 //                 seen after any instruction
@@ -69,7 +71,7 @@ constexpr uint32_t kDataSpaceOffset = 0x800000;  // avr-gcc places SRAM at 0x800
                " [--pty] [--uart-in TEXT] [--uart-in-file FILE] [--uart-in-at S]"
                " [--adc CHANNEL=MILLIVOLTS]..."
                " [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S] [--profile-from S]"
-               " [--time FUNCTION]... [--stack]\n",
+               " [--time FUNCTION]... [--hot N] [--stack]\n",
                problem);
   std::exit(2);
 }
@@ -308,6 +310,51 @@ void printTimers(const std::vector<FunctionTimer>& timers) {
   }
 }
 
+// Cycles by function: each PC's cycles go to the function symbol that contains it.
+void printHot(std::vector<Symbol> functions, const std::vector<uint64_t>& cyclesAtPc,
+              uint64_t totalCycles, std::size_t count) {
+  std::sort(functions.begin(), functions.end(),
+            [](const Symbol& a, const Symbol& b) { return a.address < b.address; });
+  std::vector<std::pair<uint64_t, const Symbol*>> byFunction;
+
+  for (std::size_t i = 0; i < functions.size(); ++i) {
+    const Symbol& f = functions[i];
+    const uint32_t end =
+        f.size != 0 ? f.address + f.size
+                    : (i + 1 < functions.size() ? functions[i + 1].address : f.address + 2);
+    uint64_t sum = 0;
+    for (uint32_t word = f.address / 2; word < end / 2 && word < cyclesAtPc.size(); ++word) {
+      sum += cyclesAtPc[word];
+    }
+    if (sum != 0) {
+      byFunction.emplace_back(sum, &f);
+    }
+  }
+
+  if (std::getenv("PIPENAV_SIMAVR_HOT_PCS") != nullptr) {  // instruction level, for tuning
+    std::vector<std::pair<uint64_t, uint32_t>> pcs;
+    for (uint32_t word = 0; word < cyclesAtPc.size(); ++word) {
+      if (cyclesAtPc[word] != 0) {
+        pcs.emplace_back(cyclesAtPc[word], word * 2);
+      }
+    }
+    std::sort(pcs.begin(), pcs.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (std::size_t i = 0; i < pcs.size() && i < count; ++i) {
+      std::fprintf(stderr, "hot pc=0x%x cycles=%llu\n", pcs[i].second,
+                   static_cast<unsigned long long>(pcs[i].first));
+    }
+  }
+  std::sort(byFunction.begin(), byFunction.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (std::size_t i = 0; i < byFunction.size() && i < count; ++i) {
+    std::fprintf(
+        stderr, "hot function=%s cycles=%llu pct=%.2f\n", byFunction[i].second->demangled.c_str(),
+        static_cast<unsigned long long>(byFunction[i].first),
+        100.0 * static_cast<double>(byFunction[i].first) / static_cast<double>(totalCycles));
+  }
+}
+
 uint16_t stackPointer(const avr_t* avr) {
   return static_cast<uint16_t>(avr->data[0x5D] | (avr->data[0x5E] << 8));  // SPL, SPH
 }
@@ -332,6 +379,7 @@ int main(int argc, char** argv) {
   double profileFromS = -1.0;
   std::vector<std::string> timed;
   bool reportStack = false;
+  long hotCount = 0;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--seconds" && i + 1 < argc) {
@@ -385,6 +433,12 @@ int main(int argc, char** argv) {
       }
     } else if (arg == "--time" && i + 1 < argc) {
       timed.emplace_back(argv[++i]);
+    } else if (arg == "--hot" && i + 1 < argc) {
+      char* end = nullptr;
+      hotCount = std::strtol(argv[++i], &end, 10);
+      if (*end != '\0' || hotCount < 1 || hotCount > 1000) {
+        usage("--hot needs a count 1..1000");
+      }
     } else if (arg == "--stack") {
       reportStack = true;
     } else if (arg == "--read" && i + 1 < argc) {
@@ -527,7 +581,8 @@ int main(int argc, char** argv) {
   avr_irq_t* uartInputIrq = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
   std::size_t uartInputSent = 0;
   const bool isProfiling = profileFromS >= 0.0;
-  uint16_t lowestSp = 0x21FF;  // RAMEND: nothing pushed yet
+  uint16_t lowestSp = 0x21FF;                                       // RAMEND: nothing pushed yet
+  std::vector<uint64_t> cyclesAtPc(hotCount > 0 ? 0x20000 : 0, 0);  // by flash word
   CycleProfile profile;
   profile.startCycle = static_cast<uint64_t>(profileFromS * 16e6);
   while (avr->cycle < limit) {
@@ -540,7 +595,11 @@ int main(int argc, char** argv) {
     const bool wasSleeping = avr->state == cpu_Sleeping;
     const uint8_t depth = avr->interrupts.running_ptr;
     const int vector = depth == 0 ? -1 : avr->interrupts.running[depth - 1]->vector;
+    const uint32_t pcBefore = avr->pc / 2;
     state = avr_run(avr);
+    if (hotCount > 0 && !wasSleeping && pcBefore < cyclesAtPc.size()) {
+      cyclesAtPc[pcBefore] += avr->cycle - before - (sleptCycles - sleptBefore);
+    }
     if (!timers.empty()) {
       const uint16_t sp = stackPointer(avr);
       for (FunctionTimer& t : timers) {
@@ -607,6 +666,10 @@ int main(int argc, char** argv) {
     printProfile(profile, avr->cycle);
   }
   printTimers(timers);
+  if (hotCount > 0) {
+    printHot(readSymbols(image, SymbolKind::Function), cyclesAtPc, avr->cycle,
+             static_cast<std::size_t>(hotCount));
+  }
   if (reportStack) {
     constexpr uint32_t kRamEnd = 0x21FF;
     constexpr uint8_t kStackPaint = 0xC5;  // kernel::port::boot::kStackPaint

@@ -46,18 +46,6 @@ void startTick(TickHandler handler) {
   sei();
 }
 
-uint32_t cycles() {
-  const uint8_t state = lockInterrupts();
-  const uint16_t low = TCNT1;
-  uint16_t high = cycleCounterHigh;
-  // An overflow that happened after cli() but before the TCNT1 read is still pending.
-  if ((TIFR1 & _BV(TOV1)) != 0 && low < 0x8000U) {
-    ++high;
-  }
-  restoreInterrupts(state);
-  return (static_cast<uint32_t>(high) << 16) | low;
-}
-
 void sleepUntilInterrupt() {
   sleep_enable();
   // sei takes effect after the next instruction, so no interrupt slips in between.
