@@ -8,8 +8,25 @@
 namespace common {
 
 /// Appends " name=ok" or " name=absent(2)" (the code is the driver's error).
-inline void appendDeviceStatus(TextBuffer& out, const char* name, drivers::DeviceStatus status) {
-  out.append(' ').append(name).append('=').append(drivers::deviceHealthName(status.health));
+/// `name` in flash: PN_FLASH_STRING("radio").
+inline void appendDeviceStatus(TextBuffer& out, kernel::FlashString name,
+                               drivers::DeviceStatus status) {
+  out.append(' ').append(name).append('=');
+  // drivers::deviceHealthName()'s words, kept in flash.
+  switch (status.health) {
+    case drivers::DeviceHealth::Ok:
+      out.append(PN_FLASH_STRING("ok"));
+      break;
+    case drivers::DeviceHealth::Absent:
+      out.append(PN_FLASH_STRING("absent"));
+      break;
+    case drivers::DeviceHealth::Fault:
+      out.append(PN_FLASH_STRING("fault"));
+      break;
+    case drivers::DeviceHealth::Unknown:
+      out.append(PN_FLASH_STRING("unknown"));
+      break;
+  }
   if (status.health == drivers::DeviceHealth::Absent ||
       status.health == drivers::DeviceHealth::Fault) {
     out.append('(').appendUnsigned(status.errorCode).append(')');

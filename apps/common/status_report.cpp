@@ -12,7 +12,7 @@ namespace {
 constexpr uint32_t kCyclesPerUs = kernel::port::kCyclesPerSecond / 1000000UL;
 
 // " key=12.3" from tenths of a percent.
-void appendTenthsField(TextBuffer& out, const char* key, uint16_t tenths) {
+void appendTenthsField(TextBuffer& out, kernel::FlashString key, uint16_t tenths) {
   out.append(' ').append(key).append('=').appendUnsigned(tenths / 10U);
   out.append('.').append(static_cast<char>('0' + tenths % 10U));
 }
@@ -23,9 +23,15 @@ void formatBanner(TextBuffer& out, const char* app, const char* board, uint8_t r
                   uint16_t lastAssertId) {
   char cause[40];
   kernel::formatResetCause(resetFlags, cause, sizeof cause);
-  out.append("pipenav ").append(app).append(" board=").append(board);
-  out.append(" fw=").append(PIPENAV_FW_VERSION).append(" reset=").append(cause);
-  out.appendField("assert", lastAssertId);
+  out.append(PN_FLASH_STRING("pipenav "))
+      .append(app)
+      .append(PN_FLASH_STRING(" board="))
+      .append(board);
+  out.append(PN_FLASH_STRING(" fw="))
+      .append(PN_FLASH_STRING(PIPENAV_FW_VERSION))
+      .append(PN_FLASH_STRING(" reset="))
+      .append(cause);
+  out.appendField(PN_FLASH_STRING("assert"), lastAssertId);
 }
 
 void StatusReport::begin() {
@@ -80,49 +86,51 @@ uint16_t StatusReport::tenths(uint32_t cycles) const {
 void StatusReport::formatCpuLine(TextBuffer& out) const {
   const uint16_t busyTenths = static_cast<uint16_t>(1000U - idleTenths_);
   const uint16_t accounted = static_cast<uint16_t>(tasksTenths_ + dispatchTenths_);
-  out.append("cpu");
-  out.appendField("period_ms", periodCycles_ / (kernel::port::kCyclesPerSecond / 1000UL));
-  appendTenthsField(out, "busy_pct", busyTenths);
-  appendTenthsField(out, "idle_pct", idleTenths_);
-  appendTenthsField(out, "tasks_pct", tasksTenths_);
-  appendTenthsField(out, "dispatch_pct", dispatchTenths_);
-  appendTenthsField(out, "other_pct",
+  out.append(PN_FLASH_STRING("cpu"));
+  out.appendField(PN_FLASH_STRING("period_ms"),
+                  periodCycles_ / (kernel::port::kCyclesPerSecond / 1000UL));
+  appendTenthsField(out, PN_FLASH_STRING("busy_pct"), busyTenths);
+  appendTenthsField(out, PN_FLASH_STRING("idle_pct"), idleTenths_);
+  appendTenthsField(out, PN_FLASH_STRING("tasks_pct"), tasksTenths_);
+  appendTenthsField(out, PN_FLASH_STRING("dispatch_pct"), dispatchTenths_);
+  appendTenthsField(out, PN_FLASH_STRING("other_pct"),
                     accounted < busyTenths ? static_cast<uint16_t>(busyTenths - accounted) : 0U);
 }
 
 void StatusReport::formatNext(TextBuffer& out) {
   if (nextLine_ == 0) {
     const kernel::KernelStats k = scheduler_.kernelStats();
-    out.append("kernel");
-    out.appendField("ticks", k.ticks);
-    out.appendField("tick_overruns", k.tickOverruns);
-    out.appendField("wdt_withheld", k.watchdogWithheld);
+    out.append(PN_FLASH_STRING("kernel"));
+    out.appendField(PN_FLASH_STRING("ticks"), k.ticks);
+    out.appendField(PN_FLASH_STRING("tick_overruns"), k.tickOverruns);
+    out.appendField(PN_FLASH_STRING("wdt_withheld"), k.watchdogWithheld);
     if (kernel::stack::isMeasured()) {
-      out.appendField("stack_free", kernel::stack::unusedBytes());
-      out.appendField("stack_painted", kernel::stack::paintedBytes());
+      out.appendField(PN_FLASH_STRING("stack_free"), kernel::stack::unusedBytes());
+      out.appendField(PN_FLASH_STRING("stack_painted"), kernel::stack::paintedBytes());
     } else {
-      out.append(" stack=unmeasured");
+      out.append(PN_FLASH_STRING(" stack=unmeasured"));
     }
   } else if (nextLine_ == 1) {
     const kernel::KernelStats k = scheduler_.kernelStats();
-    out.append("dispatch");
-    out.appendField("passes", k.tickPasses);
-    out.appendField("last_cyc", k.dispatchLastCycles);
-    out.appendField("max_cyc", k.dispatchMaxCycles);
-    out.appendField("mean_cyc", k.tickPasses == 0 ? 0 : k.dispatchTotalCycles / k.tickPasses);
-    appendTenthsField(out, "cpu_pct", dispatchTenths_);
+    out.append(PN_FLASH_STRING("dispatch"));
+    out.appendField(PN_FLASH_STRING("passes"), k.tickPasses);
+    out.appendField(PN_FLASH_STRING("last_cyc"), k.dispatchLastCycles);
+    out.appendField(PN_FLASH_STRING("max_cyc"), k.dispatchMaxCycles);
+    out.appendField(PN_FLASH_STRING("mean_cyc"),
+                    k.tickPasses == 0 ? 0 : k.dispatchTotalCycles / k.tickPasses);
+    appendTenthsField(out, PN_FLASH_STRING("cpu_pct"), dispatchTenths_);
   } else if (nextLine_ < kFirstTaskLine + scheduler_.taskCount()) {
     const uint8_t index = static_cast<uint8_t>(nextLine_ - kFirstTaskLine);
     const kernel::TaskSpec& spec = scheduler_.task(index);
     const kernel::TaskStats s = scheduler_.taskStats(index);
-    out.append("task ").append(spec.name);
-    out.appendField("runs", s.runs);
-    out.appendField("last_us", s.lastCycles / kCyclesPerUs);
-    out.appendField("max_us", s.maxCycles / kCyclesPerUs);
-    out.appendField("budget_us", spec.budgetUs);
-    out.appendField("budget_overruns", s.budgetOverruns);
-    out.appendField("deadline_misses", s.deadlineMisses);
-    appendTenthsField(out, "cpu_pct", tenths(taskCycles_[index]));
+    out.append(PN_FLASH_STRING("task ")).append(spec.name);
+    out.appendField(PN_FLASH_STRING("runs"), s.runs);
+    out.appendField(PN_FLASH_STRING("last_us"), s.lastCycles / kCyclesPerUs);
+    out.appendField(PN_FLASH_STRING("max_us"), s.maxCycles / kCyclesPerUs);
+    out.appendField(PN_FLASH_STRING("budget_us"), spec.budgetUs);
+    out.appendField(PN_FLASH_STRING("budget_overruns"), s.budgetOverruns);
+    out.appendField(PN_FLASH_STRING("deadline_misses"), s.deadlineMisses);
+    appendTenthsField(out, PN_FLASH_STRING("cpu_pct"), tenths(taskCycles_[index]));
   } else if (nextLine_ == cpuLine()) {
     formatCpuLine(out);
   } else if (nextLine_ < lineCount()) {

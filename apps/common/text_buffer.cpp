@@ -47,11 +47,21 @@ TextBuffer& TextBuffer::append(const char* text) {
   return *this;
 }
 
+// The same loop over flash (the status lines' keys are all here): one lpm per character.
 TextBuffer& TextBuffer::append(kernel::FlashString text) {
   const char* cursor = text.address;
-  for (char c = kernel::progmemRead(cursor); c != '\0'; c = kernel::progmemRead(++cursor)) {
-    append(c);
+  uint8_t length = length_;
+  const uint8_t last = static_cast<uint8_t>(capacity_ - 1);
+  char c = kernel::progmemRead(cursor);
+  while (c != '\0' && length < last) {
+    storage_[length++] = c;
+    c = kernel::progmemRead(++cursor);
   }
+  if (c != '\0') {
+    hasOverflowed_ = true;
+  }
+  length_ = length;
+  storage_[length] = '\0';
   return *this;
 }
 
@@ -92,7 +102,7 @@ TextBuffer& TextBuffer::appendDecimal(float value, uint8_t decimals) {
   const float scaled = value * kernel::progmemRead(&kScales[decimals]);
   // NaN fails both comparisons.
   if (!(scaled < 2.0e9f && scaled > -2.0e9f)) {
-    return append("nan");
+    return append(PN_FLASH_STRING("nan"));
   }
   const bool isNegative = scaled < 0.0f;
   const uint32_t units = static_cast<uint32_t>((isNegative ? -scaled : scaled) + 0.5f);
@@ -117,6 +127,13 @@ TextBuffer& TextBuffer::appendDecimal(float value, uint8_t decimals) {
 }
 
 TextBuffer& TextBuffer::appendField(const char* key, uint32_t value) {
+  if (length_ != 0) {
+    append(' ');
+  }
+  return append(key).append('=').appendUnsigned(value);
+}
+
+TextBuffer& TextBuffer::appendField(kernel::FlashString key, uint32_t value) {
   if (length_ != 0) {
     append(' ');
   }

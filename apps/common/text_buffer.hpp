@@ -26,6 +26,8 @@ class TextBuffer {
   TextBuffer& appendDecimal(float value, uint8_t decimals);
   /// `key=value` preceded by a space unless the buffer is empty.
   TextBuffer& appendField(const char* key, uint32_t value);
+  /// The same with the key in flash: PN_FLASH_STRING("key").
+  TextBuffer& appendField(kernel::FlashString key, uint32_t value);
 
   const char* text() const { return storage_; }
   uint8_t length() const { return length_; }

@@ -43,15 +43,15 @@ void onDetInterrupt() {
 }
 
 void appendDeviceHealth(common::TextBuffer& out) {
-  common::appendDeviceStatus(out, "aat", aat.status());
-  common::appendDeviceStatus(out, "det", det.status());
+  common::appendDeviceStatus(out, PN_FLASH_STRING("aat"), aat.status());
+  common::appendDeviceStatus(out, PN_FLASH_STRING("det"), det.status());
 }
 
 void formatDeviceLine(common::TextBuffer& out, uint8_t) {
-  out.append("devices");
+  out.append(PN_FLASH_STRING("devices"));
   appendDeviceHealth(out);
-  out.appendField("aat_rx", aat.packetsReceived());
-  out.appendField("det_rx", det.packetsReceived());
+  out.appendField(PN_FLASH_STRING("aat_rx"), aat.packetsReceived());
+  out.appendField(PN_FLASH_STRING("det_rx"), det.packetsReceived());
 }
 
 common::ConsoleService consoleService(&board::consoleWrite, scheduler, {1, &formatDeviceLine});

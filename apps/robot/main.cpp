@@ -210,18 +210,18 @@ void sensorsTask() {
 }
 
 // ---- Status lines ----------------------------------------------------------------------------
-void appendSensor(common::TextBuffer& out, const char* name, const drivers::SensorChannel& s,
-                  uint8_t decimals) {
+void appendSensor(common::TextBuffer& out, kernel::FlashString name,
+                  const drivers::SensorChannel& s, uint8_t decimals) {
   out.append(' ').append(name).append('=');
   switch (s.status()) {
     case drivers::SensorStatus::NoSample:
-      out.append("none");
+      out.append(PN_FLASH_STRING("none"));
       break;
     case drivers::SensorStatus::Saturated:
-      out.append("sat");
+      out.append(PN_FLASH_STRING("sat"));
       break;
     case drivers::SensorStatus::BadCalibration:
-      out.append("badcal");
+      out.append(PN_FLASH_STRING("badcal"));
       break;
     case drivers::SensorStatus::BelowRange:
     case drivers::SensorStatus::AboveRange:
@@ -234,31 +234,36 @@ void appendSensor(common::TextBuffer& out, const char* name, const drivers::Sens
 }
 
 void appendDeviceHealth(common::TextBuffer& out) {
-  common::appendDeviceStatus(out, "radio", radio.status());
-  common::appendDeviceStatus(out, "imu", imuStatus());
+  common::appendDeviceStatus(out, PN_FLASH_STRING("radio"), radio.status());
+  common::appendDeviceStatus(out, PN_FLASH_STRING("imu"), imuStatus());
 }
 
 void formatDeviceLines(common::TextBuffer& out, uint8_t index) {
   if (index == 0) {
-    out.append("devices");
+    out.append(PN_FLASH_STRING("devices"));
     appendDeviceHealth(out);
-    out.appendField("radio_rx", radio.packetsReceived());
-    out.append(" motors=").append(board::Motors::isArmed() ? "armed" : "disarmed");
-    out.append(" phase=").appendUnsigned(static_cast<uint8_t>(controlOutputs.phase));
-    out.appendField("fault", static_cast<uint8_t>(controlOutputs.fault));
-    out.appendField("commands_refused", refusedCommands);
-    out.append(" encoder_invalid=").appendUnsigned(board::Encoder1::invalidTransitions());
+    out.appendField(PN_FLASH_STRING("radio_rx"), radio.packetsReceived());
+    out.append(PN_FLASH_STRING(" motors="))
+        .append(board::Motors::isArmed() ? PN_FLASH_STRING("armed") : PN_FLASH_STRING("disarmed"));
+    out.append(PN_FLASH_STRING(" phase="))
+        .appendUnsigned(static_cast<uint8_t>(controlOutputs.phase));
+    out.appendField(PN_FLASH_STRING("fault"), static_cast<uint8_t>(controlOutputs.fault));
+    out.appendField(PN_FLASH_STRING("commands_refused"), refusedCommands);
+    out.append(PN_FLASH_STRING(" encoder_invalid="))
+        .appendUnsigned(board::Encoder1::invalidTransitions());
     out.append(',').appendUnsigned(board::Encoder2::invalidTransitions());
     out.append(',').appendUnsigned(board::Encoder3::invalidTransitions());
     uint16_t storms = 0;  // all edge sources together
     for (uint8_t source = 0; source < board::kEncoderEdgeSources; ++source) {
       storms = static_cast<uint16_t>(storms + board::encoderStorms(source));
     }
-    out.appendField("encoder_storms", storms);
-    out.append(" pump=").append(pump.sequencer().isRunning() ? "running" : "idle");
-    appendSensor(out, "battery_v", battery, 2);
+    out.appendField(PN_FLASH_STRING("encoder_storms"), storms);
+    out.append(PN_FLASH_STRING(" pump="))
+        .append(pump.sequencer().isRunning() ? PN_FLASH_STRING("running")
+                                             : PN_FLASH_STRING("idle"));
+    appendSensor(out, PN_FLASH_STRING("battery_v"), battery, 2);
   } else {
-    out.append("water");
+    out.append(PN_FLASH_STRING("water"));
     for (uint8_t i = 0; i < robot::kWaterSensorCount; ++i) {
       appendSensor(out, robot::waterSensorName(i), waterSensors[i], 2);
     }

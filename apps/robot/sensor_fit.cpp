@@ -28,20 +28,20 @@ const drivers::SensorCalibration kBattery PN_PROGMEM = {5.0f,  0.0f, 0.0f,  0.0f
 
 }  // namespace
 
-const char* waterSensorName(uint8_t index) {
+kernel::FlashString waterSensorName(uint8_t index) {
   switch (static_cast<WaterSensor>(index)) {
     case WaterSensor::Ph:
-      return "ph";
+      return PN_FLASH_STRING("ph");
     case WaterSensor::FreeChlorine:
-      return "cl_mgl";
+      return PN_FLASH_STRING("cl_mgl");
     case WaterSensor::Turbidity:
-      return "turb_ntu";
+      return PN_FLASH_STRING("turb_ntu");
     case WaterSensor::Conductivity:
-      return "cond_uscm";
+      return PN_FLASH_STRING("cond_uscm");
     case WaterSensor::Temperature:
-      return "temp_c";
+      return PN_FLASH_STRING("temp_c");
   }
-  return "?";
+  return PN_FLASH_STRING("?");
 }
 
 drivers::SensorCalibration waterSensorCalibration(uint8_t index) {

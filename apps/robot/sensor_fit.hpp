@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include "drivers/analog/sensor_channel.hpp"
+#include "kernel/progmem.hpp"
 
 namespace robot {
 
@@ -14,7 +15,7 @@ enum class WaterSensor : uint8_t { Ph, FreeChlorine, Turbidity, Conductivity, Te
 constexpr uint8_t kWaterSensorCount = 5;
 
 /// Short name for reports ("ph", "cl_mgl", ...), unit included where there is one.
-const char* waterSensorName(uint8_t index);
+kernel::FlashString waterSensorName(uint8_t index);
 
 /// Nominal calibration of water sensor `index` (copied out of flash).
 drivers::SensorCalibration waterSensorCalibration(uint8_t index);
