@@ -67,7 +67,11 @@ void sleepUntilInterrupt();
 void delayUs(uint16_t microseconds);
 
 /// False on the target; on the host true once the virtual clock driver wants run() to return.
+#if defined(__AVR__)
+inline bool stopRequested() { return false; }
+#else
 bool stopRequested();
+#endif
 
 /// Arms the watchdog with the given timeout in milliseconds (rounded down to what the hardware
 /// offers; AVR: 15, 30, 60, 120, 250, 500, 1000, 2000, 4000, 8000).

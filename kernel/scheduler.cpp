@@ -49,16 +49,24 @@ inline bool SchedulerCore::hasPendingWork() const {
 void SchedulerCore::run() {
   while (!port::stopRequested()) {
     dispatch();
-    const uint8_t interruptState = port::lockInterrupts();
-    if (hasPendingWork()) {
-      port::restoreInterrupts(interruptState);
-    } else {
+    // Sleep until there is work. Most wake-ups are interrupts that leave none (an encoder edge,
+    // a TWI byte: 16,000 a second at 0.5 m/s), so they go straight back to sleep here instead of
+    // through dispatch() and stopRequested(), which cost ten times as much per wake-up.
+    for (;;) {
+      const uint8_t interruptState = port::lockInterrupts();
+      if (hasPendingWork()) {
+        port::restoreInterrupts(interruptState);
+        break;
+      }
       // The window ends after the waking interrupt's ISR has returned: the ISR is counted as
-      // idle (docs/kernel.md says why and how large that is).
-      // The tick wakes it within 1 ms, so 16 bits of the cycle counter hold the window.
+      // idle (docs/kernel.md says why and how large that is). The tick wakes it within 1 ms, so
+      // 16 bits of the cycle counter hold the window.
       const uint16_t sleepStart = port::cycles16();
       port::sleepUntilInterrupt();
       idleTotalCycles_ += static_cast<uint16_t>(port::cycles16() - sleepStart);  // task context
+      if (port::stopRequested()) {
+        return;
+      }
     }
   }
 }

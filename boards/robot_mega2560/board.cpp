@@ -26,7 +26,15 @@ void enableEncoderInterrupt() {
   avr::ExternalInterrupt<kInt>::enable(avr::Sense::AnyEdge);
 }
 
+// The B channels' levels at the previous port-K pin change: the vector decodes only the encoders
+// whose B pin changed (an A edge has its own vector), a third of the work of decoding all three.
+static_assert(Encoder1B::kBit != Encoder2B::kBit && Encoder2B::kBit != Encoder3B::kBit &&
+                  Encoder1B::kBit != Encoder3B::kBit,
+              "three B channels on three pins");
+volatile uint8_t lastEncoderBPins = 0;
+
 void enableEncoderPinChanges() {
+  lastEncoderBPins = Encoder1B::readPort();
   avr::PinChangeGroup<2>::enablePins(Encoder1B::kMask | Encoder2B::kMask | Encoder3B::kMask);
 }
 
@@ -50,9 +58,18 @@ ISR(PCINT2_vect) {
   if (!board::encoderGuards[3].admit(kernel::port::cycleWindow())) {
     avr::PinChangeGroup<2>::disableGroup();
   }
-  board::Encoder1::onEdgeIsr();
-  board::Encoder2::onEdgeIsr();
-  board::Encoder3::onEdgeIsr();
+  const uint8_t pins = board::Encoder1B::readPort();
+  const uint8_t changed = static_cast<uint8_t>(pins ^ board::lastEncoderBPins);
+  board::lastEncoderBPins = pins;
+  if ((changed & board::Encoder1B::kMask) != 0) {
+    board::Encoder1::onEdgeIsr();
+  }
+  if ((changed & board::Encoder2B::kMask) != 0) {
+    board::Encoder2::onEdgeIsr();
+  }
+  if ((changed & board::Encoder3B::kMask) != 0) {
+    board::Encoder3::onEdgeIsr();
+  }
 }
 
 namespace board {

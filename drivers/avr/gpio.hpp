@@ -48,6 +48,8 @@ struct Pin {
   /// Writing 1 to PINx toggles PORTx (datasheet "Toggling the Pin"): one instruction.
   static void toggle() { reg(Port::kPin) = kMask; }
   static bool read() { return (reg(Port::kPin) & kMask) != 0; }
+  /// All eight pins of this pin's port (PINx), for an ISR that serves several pins at once.
+  static uint8_t readPort() { return reg(Port::kPin); }
 
  private:
   static volatile uint8_t& reg(uint16_t address) { return _SFR_MEM8(address); }

@@ -53,8 +53,6 @@ void sleepUntilInterrupt() {
   sleep_disable();
 }
 
-bool stopRequested() { return false; }
-
 void delayUs(uint16_t microseconds) {
   while (microseconds >= 10) {
     _delay_us(10);
