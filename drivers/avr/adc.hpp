@@ -70,7 +70,7 @@ class ScanningAdc {
   }
 
   /// ADC-complete ISR body.
-  static void onConversionIsr() {
+  __attribute__((always_inline)) static void onConversionIsr() {
     accumulator_ = static_cast<uint16_t>(accumulator_ + ADC);
     if (++samples_ < kSamplesPerResult) {
       ADCSRA |= _BV(ADSC);

@@ -129,7 +129,8 @@ class TwiMaster {
   }
 
   /// TWI_vect body: one status code in, TWDR/TWCR out. About 60-100 cycles.
-  static void onInterruptIsr() {
+  /// Always inlined into TWI_vect: a call would make the vector save every call-clobbered register.
+  __attribute__((always_inline)) static void onInterruptIsr() {
     const TwiStep next = engine_.onStatus(TWSR, TWDR);
     if (next.writesData) {
       TWDR = next.data;

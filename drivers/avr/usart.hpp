@@ -79,7 +79,7 @@ class Usart {
   }
 
   /// RX-complete ISR body: status before data, as the flags belong to the byte in UDRn.
-  static void onReceiveIsr() {
+  __attribute__((always_inline)) static void onReceiveIsr() {
     const uint8_t status = reg(kUcsrA);
     const uint8_t byte = reg(kUdr);
     if ((status & _BV(FE0)) != 0) {
@@ -97,7 +97,7 @@ class Usart {
   }
 
   /// Data-register-empty ISR body: next byte out, or stop the interrupt when the ring is empty.
-  static void onDataRegisterEmptyIsr() {
+  __attribute__((always_inline)) static void onDataRegisterEmptyIsr() {
     uint8_t byte;
     if (tx_.pop(byte)) {
       reg(kUdr) = byte;
