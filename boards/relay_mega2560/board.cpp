@@ -25,12 +25,12 @@ void initialize(int, char**) {
 
 void enableAatInterrupt() {
   AatIrq::setInput();
-  avr::ExternalInterrupt<4>::enable(avr::Sense::FallingEdge);
+  avr::ExternalInterrupt<kAatInt>::enable(avr::Sense::FallingEdge);
 }
 
 void enableDetInterrupt() {
   DetIrq::setInput();
-  avr::ExternalInterrupt<5>::enable(avr::Sense::FallingEdge);
+  avr::ExternalInterrupt<kDetInt>::enable(avr::Sense::FallingEdge);
 }
 
 uint8_t consoleWrite(const char* data, uint8_t length) {

@@ -35,6 +35,10 @@ using RadioMiso = avr::Pin<avr::PortB, 3>;  // D50, shared: CHIP_RDYn of the sel
 using RadioSpi = avr::SpiMaster<4>;
 using AatRadio = drivers::Cc1200<RadioSpi, AatCs, RadioMiso>;
 using DetRadio = drivers::Cc1200<RadioSpi, DetCs, RadioMiso>;
+/// The radios' interrupts, derived from their pins; the vectors below must match.
+constexpr int8_t kAatInt = avr::extIntOf<AatIrq>();
+constexpr int8_t kDetInt = avr::extIntOf<DetIrq>();
+static_assert(kAatInt == 4 && kDetInt == 5, "PN_BOARD_AAT_ISR/PN_BOARD_DET_ISR route INT4/INT5");
 /// Define the radios' GPIO0 vectors (INT4, INT5), calling `handler()` (main.cpp owns the radios).
 #define PN_BOARD_AAT_ISR(handler) PN_AVR_EXTINT_ISR(4, handler)
 #define PN_BOARD_DET_ISR(handler) PN_AVR_EXTINT_ISR(5, handler)

@@ -13,6 +13,17 @@ PN_AVR_TWI_ISR(board::ImuTwi)
 namespace board {
 namespace {
 
+// The wiring the vectors below route, checked against the pin map (board.hpp): a pin moved to a
+// line without that interrupt fails here.
+static_assert(avr::extIntOf<Encoder1A>() == 4, "encoder 1 A is routed as INT4");
+static_assert(avr::extIntOf<Encoder2A>() == 5, "encoder 2 A is routed as INT5");
+static_assert(avr::extIntOf<Encoder3A>() == 3, "encoder 3 A is routed as INT3");
+static_assert(avr::pinChangeGroupOf<Encoder1B>() == 2 && avr::pinChangeGroupOf<Encoder2B>() == 2 &&
+                  avr::pinChangeGroupOf<Encoder3B>() == 2,
+              "the B channels share the PCINT2 vector (port K)");
+static_assert(avr::extIntOf<RadioIrq>() == kRadioInt, "the radio's GPIO0 is routed as INT2");
+static_assert(avr::pinChangeGroupOf<ImuInt>() == kImuPinChangeGroup, "IMU INT on PCINT0");
+
 // One guard per edge vector: each A channel's INTn, and port K's pin-change group for the three B
 // channels together (docs/kernel.md, "Interrupt storms").
 drivers::EdgeRateGuard encoderGuards[kEncoderEdgeSources] = {
@@ -140,12 +151,12 @@ uint8_t encoderStorms(uint8_t source) { return encoderGuards[source].trips(); }
 
 void enableRadioInterrupt() {
   RadioIrq::setInput();
-  avr::ExternalInterrupt<2>::enable(avr::Sense::FallingEdge);
+  avr::ExternalInterrupt<kRadioInt>::enable(avr::Sense::FallingEdge);
 }
 
 void enableImuInterrupt() {
   ImuInt::setInput();
-  avr::PinChangeGroup<0>::enablePins(ImuInt::kMask);
+  avr::PinChangeGroup<kImuPinChangeGroup>::enablePins(ImuInt::kMask);
 }
 
 uint8_t consoleWrite(const char* data, uint8_t length) {

@@ -7,7 +7,30 @@
 #include <avr/io.h>
 #include <stdint.h>
 
+#include "drivers/avr/gpio.hpp"
+
 namespace avr {
+
+/// The external interrupt INTn a pin can raise, or -1 (datasheet table 13-1: INT0..3 on PD0..3,
+/// INT4..7 on PE4..7). Boards derive their vectors from their pin types and static_assert the
+/// vector they route, so a pin moved to a line without that interrupt fails to compile.
+template <typename P>
+constexpr int8_t extIntOf() {
+  return P::PortType::kPin == PortD::kPin && P::kBit <= 3   ? static_cast<int8_t>(P::kBit)
+         : P::PortType::kPin == PortE::kPin && P::kBit >= 4 ? static_cast<int8_t>(P::kBit)
+                                                            : static_cast<int8_t>(-1);
+}
+
+/// The pin-change group (0..2) a pin belongs to, or -1: PCINT0..7 = PB0..7, PCINT8 = PE0 and
+/// PCINT9..15 = PJ0..6, PCINT16..23 = PK0..7.
+template <typename P>
+constexpr int8_t pinChangeGroupOf() {
+  return P::PortType::kPin == PortB::kPin                   ? 0
+         : P::PortType::kPin == PortE::kPin && P::kBit == 0 ? 1
+         : P::PortType::kPin == PortJ::kPin && P::kBit <= 6 ? 1
+         : P::PortType::kPin == PortK::kPin                 ? 2
+                                                            : -1;
+}
 
 /// ISCn1:ISCn0 sense codes (datasheet "EICRA/EICRB").
 enum class Sense : uint8_t { LowLevel = 0, AnyEdge = 1, FallingEdge = 2, RisingEdge = 3 };
