@@ -8,21 +8,72 @@
 #   library and image, so that host tests (C++17, exceptions) are not built like firmware.
 # Firmware (kernel, drivers, apps, boards) is C++14 on both compilers so that nothing newer
 # creeps into code that avr-gcc 5.4 must build.
+# One list of warning flags for everything pipenav compiles (firmware, host tools, tests):
+# pipenav_warnings for host targets, PIPENAV_FIRMWARE_COMPILE_OPTIONS (below) for firmware code
+# and the avr-g++ compile tests.
+set(PIPENAV_WARNING_FLAGS -Wall -Wextra -Wshadow -Werror)
+add_library(pipenav_warnings INTERFACE)
+target_compile_options(pipenav_warnings INTERFACE ${PIPENAV_WARNING_FLAGS})
+
+# How firmware code is compiled, on both compilers (the compile tests of the host build pass the
+# same list to avr-g++ directly).
+set(PIPENAV_FIRMWARE_COMPILE_OPTIONS
+    $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>
+    -ffunction-sections -fdata-sections ${PIPENAV_WARNING_FLAGS} -Wdouble-promotion)
+set(PIPENAV_AVR_COMPILE_TEST_OPTIONS -std=c++14 -Os -fno-exceptions -fno-rtti
+    -fno-threadsafe-statics -ffunction-sections -fdata-sections ${PIPENAV_WARNING_FLAGS}
+    -Wdouble-promotion)
+
+# The board's facts (boards/<board>/board.json): part and clock for the AVR images, read once.
+if(PIPENAV_AVR)
+  set(board_json ${CMAKE_SOURCE_DIR}/boards/${PIPENAV_TARGET}_mega2560/board.json)
+  file(READ ${board_json} board_facts)
+  string(JSON PIPENAV_MCU GET "${board_facts}" mcu)
+  string(JSON PIPENAV_F_CPU GET "${board_facts}" f_cpu_hz)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${board_json})
+  message(STATUS "pipenav board ${PIPENAV_TARGET}: ${PIPENAV_MCU} at ${PIPENAV_F_CPU} Hz (${board_json})")
+endif()
+
+# pipenav_task_budgets(TARGET BOARD): generates task_budgets.hpp for TARGET from the
+# budgets.task_wcet_us of boards/BOARD/board.json, one constant per task:
+# board::budget::kControlUs for "control". The task table takes its budgets from there, so the
+# figure the kernel counts overruns against and the one scripts/analyze checks are one number.
+function(pipenav_task_budgets target board)
+  set(json_path ${CMAKE_SOURCE_DIR}/boards/${board}/board.json)
+  file(READ ${json_path} facts)
+  string(JSON count LENGTH "${facts}" budgets task_wcet_us)
+  set(text "// task_budgets.hpp — generated from boards/${board}/board.json by CMake; do not edit.\n")
+  string(APPEND text "#pragma once\n#include <stdint.h>\nnamespace board {\nnamespace budget {\n")
+  math(EXPR last "${count} - 1")
+  foreach(i RANGE ${last})
+    string(JSON task MEMBER "${facts}" budgets task_wcet_us ${i})
+    string(JSON us GET "${facts}" budgets task_wcet_us ${task})
+    string(SUBSTRING ${task} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${task} 1 -1 rest)
+    string(APPEND text "constexpr uint16_t k${first}${rest}Us = ${us};\n")
+  endforeach()
+  string(APPEND text "}  // namespace budget\n}  // namespace board\n")
+  set(dir ${CMAKE_BINARY_DIR}/generated/${target})
+  file(CONFIGURE OUTPUT ${dir}/task_budgets.hpp CONTENT "${text}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${json_path})
+  target_include_directories(${target} PRIVATE ${dir})
+endfunction()
+
 add_library(pipenav_firmware_flags INTERFACE)
 target_include_directories(pipenav_firmware_flags INTERFACE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(pipenav_firmware_flags INTERFACE
   PIPENAV_FW_VERSION="${PROJECT_VERSION}")
 if(PIPENAV_AVR)
   target_compile_definitions(pipenav_firmware_flags INTERFACE F_CPU=${PIPENAV_F_CPU}UL)
+  target_compile_options(pipenav_firmware_flags INTERFACE -mmcu=${PIPENAV_MCU})
+  target_link_options(pipenav_firmware_flags INTERFACE -mmcu=${PIPENAV_MCU})
 else()
   target_compile_definitions(pipenav_firmware_flags INTERFACE F_CPU=16000000UL PIPENAV_HOST=1)
 endif()
 
 add_library(pipenav_firmware_options INTERFACE)
-target_compile_options(pipenav_firmware_options INTERFACE
-  $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>
-  -ffunction-sections -fdata-sections
-  -Wall -Wextra -Wshadow -Wdouble-promotion -Werror)
+target_compile_options(pipenav_firmware_options INTERFACE ${PIPENAV_FIRMWARE_COMPILE_OPTIONS})
 if(PIPENAV_AVR)
   target_compile_options(pipenav_firmware_options INTERFACE -fstack-usage)
 endif()

@@ -1,4 +1,6 @@
-# cmake/avr-gcc.cmake — CMake toolchain file for Debian's avr-gcc 5.4 targeting the ATmega2560.
+# cmake/avr-gcc.cmake — CMake toolchain file for Debian's avr-gcc 5.4: finds the compiler and
+# binutils, nothing else. The part (-mmcu) and clock come from the board's board.json
+# (cmake/PipenavFirmware.cmake).
 # SPDX-License-Identifier: Apache-2.0
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR avr)
@@ -14,14 +16,6 @@ set(CMAKE_C_COMPILER ${AVR_GCC})
 set(CMAKE_CXX_COMPILER ${AVR_GXX})
 set(CMAKE_ASM_COMPILER ${AVR_GCC})
 set(CMAKE_OBJCOPY ${AVR_OBJCOPY} CACHE FILEPATH "" FORCE)
-
-set(PIPENAV_MCU atmega2560 CACHE STRING "AVR part passed to -mmcu")
-set(PIPENAV_F_CPU 16000000 CACHE STRING "CPU clock in Hz")
-
-set(CMAKE_C_FLAGS_INIT "-mmcu=${PIPENAV_MCU}")
-set(CMAKE_CXX_FLAGS_INIT "-mmcu=${PIPENAV_MCU}")
-set(CMAKE_ASM_FLAGS_INIT "-mmcu=${PIPENAV_MCU}")
-set(CMAKE_EXE_LINKER_FLAGS_INIT "-mmcu=${PIPENAV_MCU}")
 
 # A freestanding target: try_compile must not try to link and run a host program.
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)

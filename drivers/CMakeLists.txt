@@ -20,7 +20,7 @@ if(NOT PIPENAV_AVR)
   # the HIL world model. Host code: C++17 and the STL are fine here.
   add_library(pipenav_drivers_host STATIC host/cc1200_fake.cpp)
   target_compile_features(pipenav_drivers_host PRIVATE cxx_std_17)
-  target_compile_options(pipenav_drivers_host PRIVATE -Wall -Wextra -Wshadow -Werror)
+  target_link_libraries(pipenav_drivers_host PRIVATE pipenav_warnings)
   target_include_directories(pipenav_drivers_host PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(pipenav_drivers_host PUBLIC pipenav_drivers)
 endif()

@@ -9,6 +9,7 @@
 #include "kernel/assert.hpp"
 #include "kernel/port.hpp"
 #include "kernel/scheduler.hpp"
+#include "task_budgets.hpp"  // generated from boards/relay_mega2560/board.json
 
 namespace {
 
@@ -23,12 +24,12 @@ void consoleTask();
 
 enum TaskIndex : uint8_t { kAatTask, kDetTask, kHeartbeatTask, kConsoleTask };
 
-// name, function, period [ticks], offset [ticks], budget [us]
+// name, function, period [ticks], offset [ticks], budget [us] (boards/relay_mega2560/board.json)
 const kernel::TaskSpec kTasks[] = {
-    {"aat", &aatTask, 10, 2, 1000},
-    {"det", &detTask, 10, 7, 1000},
-    {"heartbeat", &heartbeatTask, 500, 0, 20},
-    {"console", &consoleTask, common::ConsoleService::kPeriodTicks, 1, 900},
+    {"aat", &aatTask, 10, 2, board::budget::kAatUs},
+    {"det", &detTask, 10, 7, board::budget::kDetUs},
+    {"heartbeat", &heartbeatTask, 500, 0, board::budget::kHeartbeatUs},
+    {"console", &consoleTask, common::ConsoleService::kPeriodTicks, 1, board::budget::kConsoleUs},
 };
 
 kernel::Scheduler<sizeof kTasks / sizeof kTasks[0]> scheduler(kTasks);

@@ -12,6 +12,7 @@
 #include "kernel/assert.hpp"
 #include "kernel/port.hpp"
 #include "kernel/scheduler.hpp"
+#include "task_budgets.hpp"  // generated from boards/robot_mega2560/board.json
 
 namespace {
 
@@ -85,16 +86,16 @@ enum TaskIndex : uint8_t {
   kConsoleTask
 };
 
-// name, function, period [ticks], offset [ticks], budget [us]
-// imu: a run that converts a sample measured up to 241 us in simavr with the IMU answering and
-// the encoders' and TWI's interrupts landing in it (docs/control.md, "CPU use at 200 Hz").
+// name, function, period [ticks], offset [ticks], budget [us]. The budgets are the board's
+// (boards/robot_mega2560/board.json, budgets.task_wcet_us), which scripts/analyze checks the
+// measured worst runs against: interrupts that land in a run count (docs/analyze.md).
 const kernel::TaskSpec kTasks[] = {
-    {"radio", &radioTask, 10, 2, 1000},
-    {"imu", &imuTask, 2, 0, 300},
-    {"control", &controlTask, kControlPeriodTicks, 0, 1500},
-    {"sensors", &sensorsTask, kSensorPeriodTicks, 3, 1500},
-    {"heartbeat", &heartbeatTask, 500, 0, 20},
-    {"console", &consoleTask, common::ConsoleService::kPeriodTicks, 1, 900},
+    {"radio", &radioTask, 10, 2, board::budget::kRadioUs},
+    {"imu", &imuTask, 2, 0, board::budget::kImuUs},
+    {"control", &controlTask, kControlPeriodTicks, 0, board::budget::kControlUs},
+    {"sensors", &sensorsTask, kSensorPeriodTicks, 3, board::budget::kSensorsUs},
+    {"heartbeat", &heartbeatTask, 500, 0, board::budget::kHeartbeatUs},
+    {"console", &consoleTask, common::ConsoleService::kPeriodTicks, 1, board::budget::kConsoleUs},
 };
 
 kernel::Scheduler<sizeof kTasks / sizeof kTasks[0]> scheduler(kTasks);

@@ -24,7 +24,7 @@
 namespace board {
 
 constexpr const char* kName = "robot_mega2560";
-constexpr uint32_t kCpuHz = 16000000UL;
+constexpr uint32_t kCpuHz = F_CPU;  // board.json f_cpu_hz, through the build's -DF_CPU
 constexpr uint32_t kConsoleBaud = 115200UL;
 
 // UART0 (D0/D1) through the 16U2 USB bridge: console now, HIL link later.

@@ -6,7 +6,7 @@ pipenav_firmware_library(pipenav_hil_protocol SOURCES codec.cpp)
 
 add_executable(pipenav-dbc-gen dbc_gen.cpp)
 target_compile_features(pipenav-dbc-gen PRIVATE cxx_std_17)
-target_compile_options(pipenav-dbc-gen PRIVATE -Wall -Wextra -Wshadow -Werror)
+target_link_libraries(pipenav-dbc-gen PRIVATE pipenav_warnings)
 target_include_directories(pipenav-dbc-gen PRIVATE ${CMAKE_SOURCE_DIR})
 
 # The .dbc of this build: build/host/hil/protocol/pipenav_hil.dbc (not committed).

@@ -16,6 +16,6 @@ set_target_properties(pipenav_world pipenav_hil_protocol PROPERTIES POSITION_IND
 # ordinary static libraries, so LTO would only lengthen the link.
 pybind11_add_module(pipenav_hil NO_EXTRAS bindings.cpp)
 target_compile_features(pipenav_hil PRIVATE cxx_std_17)
-target_compile_options(pipenav_hil PRIVATE -Wall -Wextra -Wshadow -Werror)
+target_link_libraries(pipenav_hil PRIVATE pipenav_warnings)
 target_include_directories(pipenav_hil PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(pipenav_hil PRIVATE pipenav_world pipenav_hil_protocol)

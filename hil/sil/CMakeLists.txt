@@ -4,7 +4,7 @@
 add_executable(pipenav-sil sil_main.cpp world_link.cpp minimal_advertiser.cpp control_metrics.cpp
                ${CMAKE_SOURCE_DIR}/apps/robot/main.cpp)
 target_compile_features(pipenav-sil PRIVATE cxx_std_17)
-target_compile_options(pipenav-sil PRIVATE -Wall -Wextra -Wshadow -Werror)
+target_link_libraries(pipenav-sil PRIVATE pipenav_warnings)
 target_include_directories(pipenav-sil PRIVATE ${CMAKE_SOURCE_DIR})
 # The firmware's main() joins this program under another name; the rest of apps/robot/main.cpp
 # is compiled as the native build compiles it (C++14, firmware options).

@@ -6,7 +6,7 @@ find_library(ELF_LIBRARY elf REQUIRED)
 find_package(Threads REQUIRED)
 add_executable(pipenav-simavr pipenav_simavr.cpp mpu6050_model.cpp)
 target_compile_features(pipenav-simavr PRIVATE cxx_std_17)
-target_compile_options(pipenav-simavr PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(pipenav-simavr PRIVATE pipenav_warnings)
 # uart_pty.h includes simavr headers without their folder.
 target_include_directories(pipenav-simavr SYSTEM PRIVATE /usr/include/simavr)
 # The MPU-6050 model is pipenav's host fake chip (Apache-2.0, which GPLv3 code may link).

@@ -22,6 +22,7 @@ namespace {
 constexpr uint8_t kTickPrescalerBits = _BV(CS01) | _BV(CS00);
 constexpr uint8_t kTickCompare = static_cast<uint8_t>(F_CPU / 64UL / 1000UL - 1UL);
 static_assert(F_CPU / 64UL % 1000UL == 0, "the tick must divide the CPU clock exactly");
+static_assert(kCyclesPerSecond == F_CPU, "the cycle counter runs at clk/1 (the board's f_cpu_hz)");
 
 TickHandler tickHandler = nullptr;
 

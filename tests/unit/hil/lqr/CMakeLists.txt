@@ -6,7 +6,7 @@
 # `ctest -R lqr` selects all of this design's tests (ctest's -R is case-sensitive).
 add_executable(hil_lqr_test lqr_test.cpp tilt_model_test.cpp)
 target_compile_features(hil_lqr_test PRIVATE cxx_std_17)
-target_compile_options(hil_lqr_test PRIVATE -Wall -Wextra -Wshadow -Werror)
+target_link_libraries(hil_lqr_test PRIVATE pipenav_warnings)
 target_include_directories(hil_lqr_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(hil_lqr_test PRIVATE PIPENAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(hil_lqr_test PRIVATE pipenav_lqr GTest::gmock GTest::gtest_main)
