@@ -14,11 +14,9 @@ pipenav_firmware_library(pipenav_apps_robot SOURCES robot/sensor_fit.cpp robot/m
 if(PIPENAV_TARGET STREQUAL "robot")
   pipenav_avr_image(pipenav-robot SOURCES robot/main.cpp
                     LIBRARIES pipenav_board_robot_mega2560 pipenav_apps_common pipenav_apps_robot)
-  pipenav_task_budgets(pipenav-robot robot_mega2560)
 elseif(PIPENAV_TARGET STREQUAL "relay")
   pipenav_avr_image(pipenav-relay SOURCES relay/main.cpp
                     LIBRARIES pipenav_board_relay_mega2560 pipenav_apps_common)
-  pipenav_task_budgets(pipenav-relay relay_mega2560)
 elseif(PIPENAV_TARGET STREQUAL "native")
   foreach(app robot relay)
     add_executable(pipenav-${app}-native ${app}/main.cpp)
@@ -26,7 +24,4 @@ elseif(PIPENAV_TARGET STREQUAL "native")
                           pipenav_firmware_options)
   endforeach()
   target_link_libraries(pipenav-robot-native PRIVATE pipenav_apps_robot)
-  # The native board runs the robot and relay apps with their boards' task budgets.
-  pipenav_task_budgets(pipenav-robot-native robot_mega2560)
-  pipenav_task_budgets(pipenav-relay-native relay_mega2560)
 endif()

@@ -34,15 +34,17 @@ if(PIPENAV_AVR)
   message(STATUS "pipenav board ${PIPENAV_TARGET}: ${PIPENAV_MCU} at ${PIPENAV_F_CPU} Hz (${board_json})")
 endif()
 
-# pipenav_task_budgets(TARGET BOARD): generates task_budgets.hpp for TARGET from the
-# budgets.task_wcet_us of boards/BOARD/board.json, one constant per task:
-# board::budget::kControlUs for "control". The task table takes its budgets from there, so the
-# figure the kernel counts overruns against and the one scripts/analyze checks are one number.
-function(pipenav_task_budgets target board)
+# pipenav_task_budgets(BOARD): generates boards/BOARD/task_budgets.hpp under the build tree's
+# generated/ folder (on every firmware target's include path) from the budgets.task_wcet_us of
+# boards/BOARD/board.json, one constant per task: board::budget::kControlUs for "control". The
+# task tables take their budgets from there, so the figure the kernel counts overruns against
+# and the one scripts/analyze checks are one number. Every build tree makes both boards' headers
+# (the native board and the SIL runner build the robot and relay apps too).
+function(pipenav_task_budgets board)
   set(json_path ${CMAKE_SOURCE_DIR}/boards/${board}/board.json)
   file(READ ${json_path} facts)
   string(JSON count LENGTH "${facts}" budgets task_wcet_us)
-  set(text "// task_budgets.hpp — generated from boards/${board}/board.json by CMake; do not edit.\n")
+  set(text "// boards/${board}/task_budgets.hpp — generated from boards/${board}/board.json by CMake.\n")
   string(APPEND text "#pragma once\n#include <stdint.h>\nnamespace board {\nnamespace budget {\n")
   math(EXPR last "${count} - 1")
   foreach(i RANGE ${last})
@@ -54,14 +56,16 @@ function(pipenav_task_budgets target board)
     string(APPEND text "constexpr uint16_t k${first}${rest}Us = ${us};\n")
   endforeach()
   string(APPEND text "}  // namespace budget\n}  // namespace board\n")
-  set(dir ${CMAKE_BINARY_DIR}/generated/${target})
-  file(CONFIGURE OUTPUT ${dir}/task_budgets.hpp CONTENT "${text}")
+  file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/boards/${board}/task_budgets.hpp
+       CONTENT "${text}")
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${json_path})
-  target_include_directories(${target} PRIVATE ${dir})
 endfunction()
+pipenav_task_budgets(robot_mega2560)
+pipenav_task_budgets(relay_mega2560)
 
 add_library(pipenav_firmware_flags INTERFACE)
-target_include_directories(pipenav_firmware_flags INTERFACE ${CMAKE_SOURCE_DIR})
+target_include_directories(pipenav_firmware_flags INTERFACE ${CMAKE_SOURCE_DIR}
+                           ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(pipenav_firmware_flags INTERFACE
   PIPENAV_FW_VERSION="${PROJECT_VERSION}")
 if(PIPENAV_AVR)

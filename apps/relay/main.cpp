@@ -5,11 +5,11 @@
 #include "apps/common/console_service.hpp"
 #include "apps/common/device_health.hpp"
 #include "board.hpp"
+#include "boards/relay_mega2560/task_budgets.hpp"  // generated from its board.json
 #include "drivers/cc1200/radio_port.hpp"
 #include "kernel/assert.hpp"
 #include "kernel/port.hpp"
 #include "kernel/scheduler.hpp"
-#include "task_budgets.hpp"  // generated from boards/relay_mega2560/board.json
 
 namespace {
 

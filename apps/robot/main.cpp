@@ -7,12 +7,12 @@
 #include "apps/robot/motion_console.hpp"
 #include "apps/robot/sensor_fit.hpp"
 #include "board.hpp"
+#include "boards/robot_mega2560/task_budgets.hpp"  // generated from its board.json
 #include "drivers/analog/sensor_channel.hpp"
 #include "drivers/cc1200/radio_port.hpp"
 #include "kernel/assert.hpp"
 #include "kernel/port.hpp"
 #include "kernel/scheduler.hpp"
-#include "task_budgets.hpp"  // generated from boards/robot_mega2560/board.json
 
 namespace {
 
