@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import re
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -171,3 +172,44 @@ def test_stack_txt_lists_only_the_images_own_functions(robot_elf):
     assert int(control[0][1]) > int(control[0][0])  # its callees are below it
     frames = [int(r[0]) for r in rows]
     assert frames == sorted(frames, reverse=True)
+
+
+def _load_analyze_module():
+    import importlib.machinery
+    import importlib.util
+    loader = importlib.machinery.SourceFileLoader("pipenav_analyze", str(ANALYZE))
+    spec = importlib.util.spec_from_loader("pipenav_analyze", loader)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["pipenav_analyze"] = module  # dataclasses look their module up there
+    loader.exec_module(module)
+    return module
+
+
+def test_a_static_bound_below_the_measured_stack_fails(robot_report):
+    # The rule "static >= measured" cannot be broken through the image, so through the checker:
+    # the robot's own report with the static bound made smaller than the painted figure.
+    analyze = _load_analyze_module()
+    _, report = robot_report
+    report = json.loads(json.dumps(report))
+    report["failures"] = []
+    report["ram"]["stack_static_worst_bytes"] = report["ram"]["stack_measured_bytes"] - 1
+    report["stack"]["static_ge_measured"] = False
+    budgets = json.loads((ROOT / "boards" / "robot_mega2560" / "board.json").read_text())
+    analyze.check_budgets(report, budgets["budgets"])
+    assert report["verdict"] == "fail"
+    assert any("< measured" in f and "misses something" in f for f in report["failures"])
+
+
+def test_the_base_names_that_join_su_lines_and_symbols():
+    analyze = _load_analyze_module()
+    cases = {
+        "void {anonymous}::controlTask()": "(anonymous namespace)::controlTask",
+        "(anonymous namespace)::controlTask() [clone .part.2]": "(anonymous namespace)::controlTask",
+        "kernel::(anonymous namespace)::tickIsr()": "kernel::(anonymous namespace)::tickIsr",
+        "static void drivers::QuadratureEncoder<PinA, PinB>::initialize() [with PinA = x]":
+            "drivers::QuadratureEncoder::initialize",
+        "common::TextBuffer& common::TextBuffer::append(const char*)": "common::TextBuffer::append",
+        "main": "main",
+    }
+    for text, key in cases.items():
+        assert analyze.base_name(text) == key, text
