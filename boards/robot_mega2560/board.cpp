@@ -23,6 +23,18 @@ static_assert(avr::pinChangeGroupOf<Encoder1B>() == 2 && avr::pinChangeGroupOf<E
               "the B channels share the PCINT2 vector (port K)");
 static_assert(avr::extIntOf<RadioIrq>() == kRadioInt, "the radio's GPIO0 is routed as INT2");
 static_assert(avr::pinChangeGroupOf<ImuInt>() == kImuPinChangeGroup, "IMU INT on PCINT0");
+// The PWM pins against the timer channels that drive them (MotorTimer = Timer4, the pump's
+// clock Timer5 channel A, its amplitude DAC Timer3 channel A).
+static_assert(avr::isPwmOutput<Motor1Pwm>(MotorTimer::kTimer, avr::PwmChannel::A),
+              "motor 1 PWM is OC4A");
+static_assert(avr::isPwmOutput<Motor2Pwm>(MotorTimer::kTimer, avr::PwmChannel::B),
+              "motor 2 PWM is OC4B");
+static_assert(avr::isPwmOutput<Motor3Pwm>(MotorTimer::kTimer, avr::PwmChannel::C),
+              "motor 3 PWM is OC4C");
+static_assert(avr::isPwmOutput<PumpClock>(PumpClockTimer::kTimer, avr::PwmChannel::A),
+              "pump clock is OC5A");
+static_assert(avr::isPwmOutput<PumpAmplitude>(PumpAmplitudeTimer::kTimer, avr::PwmChannel::A),
+              "pump amplitude is OC3A");
 
 // One guard per edge vector: each A channel's INTn, and port K's pin-change group for the three B
 // channels together (docs/kernel.md, "Interrupt storms").

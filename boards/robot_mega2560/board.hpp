@@ -134,7 +134,8 @@ constexpr uint8_t kBatteryAdcIndex = 5;
 
 using PumpAmplitudeTimer = avr::FastPwm<3, 1023>;  // 15.6 kHz, 10 bits
 using PumpDac = drivers::PwmDac<avr::TimerPwmChannel<PumpAmplitudeTimer, avr::PwmChannel::A>>;
-using Pump = drivers::MicroPump<avr::FastPwmClock<5>, PumpEnable, PumpDac>;
+using PumpClockTimer = avr::FastPwmClock<5>;  // OC5A
+using Pump = drivers::MicroPump<PumpClockTimer, PumpEnable, PumpDac>;
 
 /// Motion commands in the rig's frame format. The Mega board has no rig link yet: its SLCAN link
 /// on UART0 and the navigator's mission map come with later issues. On the bench, motion

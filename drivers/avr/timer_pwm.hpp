@@ -5,6 +5,8 @@
 #include <avr/io.h>
 #include <stdint.h>
 
+#include "drivers/avr/gpio.hpp"
+
 namespace avr {
 
 /// Data-space address of TCCRnA of a 16-bit timer; the other registers follow at fixed
@@ -30,6 +32,21 @@ struct Timer16Base<5> {
 
 enum class PwmChannel : uint8_t { A, B, C };
 
+/// Whether pin P is the output OCnX of 16-bit timer `timer` (1, 3, 4, 5) channel `channel`
+/// (datasheet table 1-1, the Mega's OC pins): a board static_asserts its PWM pins against the
+/// timer channels it drives them with, so a pin moved off that output fails to compile.
+template <typename P>
+constexpr bool isPwmOutput(uint8_t timer, PwmChannel channel) {
+  return (timer == 1 && P::PortType::kPin == PortB::kPin &&
+          P::kBit == 5 + static_cast<uint8_t>(channel)) ||
+         (timer == 3 && P::PortType::kPin == PortE::kPin &&
+          P::kBit == 3 + static_cast<uint8_t>(channel)) ||
+         (timer == 4 && P::PortType::kPin == PortH::kPin &&
+          P::kBit == 3 + static_cast<uint8_t>(channel)) ||
+         (timer == 5 && P::PortType::kPin == PortL::kPin &&
+          P::kBit == 3 + static_cast<uint8_t>(channel));
+}
+
 /// Timer N in fast PWM with TOP in ICRn (WGM mode 14), prescaler 1: the frequency is
 /// F_CPU / (TOP + 1), and a channel's duty is 0..TOP counts (TOP = always high; 0 leaves a
 /// one-cycle spike per period, harmless to a bridge). For the motors: TOP = 799 gives
@@ -41,6 +58,7 @@ class FastPwm {
   static_assert(Top >= 3, "TOP must be at least 3");
 
  public:
+  static constexpr uint8_t kTimer = N;
   static constexpr uint16_t kTop = Top;
   static constexpr uint32_t kFrequencyHz = F_CPU / (Top + 1UL);
 
@@ -100,6 +118,7 @@ class FastPwm {
 template <uint8_t N>
 class FastPwmClock {
  public:
+  static constexpr uint8_t kTimer = N;
   /// Sets TOP and the high time in timer counts (compare <= TOP). Double-buffered by the
   /// hardware at BOTTOM only for OCRnA, so a period change takes effect within one period.
   static void setPeriod(uint16_t top, uint16_t compare) {
