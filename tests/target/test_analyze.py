@@ -143,10 +143,42 @@ def test_an_unresolved_indirect_call_makes_the_stack_unbounded(tmp_path, robot_e
 @pytest.mark.parametrize("args,message", [
     (["nosuchboard"], "no board file"),
     (["robot", "--board-file", "/nonexistent.json"], "no board file"),
+    (["robot", "--image", "/nonexistent.elf"], "/nonexistent.elf or its .map is missing"),
 ])
 def test_bad_input_is_refused_with_a_clear_error(args, message):
     proc = _analyze(*args)
     assert proc.returncode == 2 and message in proc.stderr, proc.stderr
+
+
+@pytest.mark.parametrize("text,message", [
+    ("{\"board\":", "Expecting value"),
+    ("[]", "not a JSON object"),
+    ("{}", "missing key 'board'"),
+])
+def test_a_malformed_board_file_is_refused(tmp_path, text, message):
+    path = tmp_path / "board.json"
+    path.write_text(text)
+    proc = _analyze("robot", "--board-file", str(path))
+    assert proc.returncode == 2 and message in proc.stderr, proc.stderr
+
+
+@pytest.mark.parametrize("change,message", [
+    (lambda b: b.update(runs=[]), "runs: needs at least one run"),
+    (lambda b: b["runs"][0].update(seconds=0.5), "runs[0].seconds: needs 1.5..60"),
+    (lambda b: b["runs"][0].update(args="--mpu6050"), "runs[0]: needs a name"),
+    (lambda b: b["budgets"].update(cpu_utilization="low"), "budgets.cpu_utilization"),
+    (lambda b: b["budgets"]["task_wcet_us"].update(imu=-1), "budgets.task_wcet_us"),
+    (lambda b: b.update(f_cpu_hz=0), "f_cpu_hz: needs a positive integer"),
+])
+def test_bad_board_facts_are_refused(tmp_path, change, message):
+    proc = _analyze("robot", "--board-file", str(_short_board_file(tmp_path, change)))
+    assert proc.returncode == 2 and message in proc.stderr, proc.stderr
+
+
+def test_stack_txt_of_a_missing_image_is_refused(tmp_path):
+    proc = subprocess.run([PYTHON, str(ANALYZE), "--stack-txt", str(tmp_path / "out.txt"),
+                           str(tmp_path / "none.elf")], capture_output=True, text=True)
+    assert proc.returncode == 2 and "is missing" in proc.stderr, proc.stderr
 
 
 def test_a_misspelt_annotation_target_is_refused(tmp_path, robot_elf, simavr_runner):
