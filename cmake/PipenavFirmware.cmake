@@ -8,21 +8,76 @@
 #   library and image, so that host tests (C++17, exceptions) are not built like firmware.
 # Firmware (kernel, drivers, apps, boards) is C++14 on both compilers so that nothing newer
 # creeps into code that avr-gcc 5.4 must build.
+# One list of warning flags for everything pipenav compiles (firmware, host tools, tests):
+# pipenav_warnings for host targets, PIPENAV_FIRMWARE_COMPILE_OPTIONS (below) for firmware code
+# and the avr-g++ compile tests.
+set(PIPENAV_WARNING_FLAGS -Wall -Wextra -Wshadow -Werror)
+add_library(pipenav_warnings INTERFACE)
+target_compile_options(pipenav_warnings INTERFACE ${PIPENAV_WARNING_FLAGS})
+
+# How firmware code is compiled, on both compilers (the compile tests of the host build pass the
+# same list to avr-g++ directly).
+set(PIPENAV_FIRMWARE_COMPILE_OPTIONS
+    $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>
+    -ffunction-sections -fdata-sections ${PIPENAV_WARNING_FLAGS} -Wdouble-promotion)
+set(PIPENAV_AVR_COMPILE_TEST_OPTIONS -std=c++14 -Os -fno-exceptions -fno-rtti
+    -fno-threadsafe-statics -ffunction-sections -fdata-sections ${PIPENAV_WARNING_FLAGS}
+    -Wdouble-promotion)
+
+# The board's facts (boards/<board>/board.json): part and clock for the AVR images, read once.
+if(PIPENAV_AVR)
+  set(board_json ${CMAKE_SOURCE_DIR}/boards/${PIPENAV_TARGET}_mega2560/board.json)
+  file(READ ${board_json} board_facts)
+  string(JSON PIPENAV_MCU GET "${board_facts}" mcu)
+  string(JSON PIPENAV_F_CPU GET "${board_facts}" f_cpu_hz)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${board_json})
+  message(STATUS "pipenav board ${PIPENAV_TARGET}: ${PIPENAV_MCU} at ${PIPENAV_F_CPU} Hz (${board_json})")
+endif()
+
+# pipenav_task_budgets(BOARD): generates boards/BOARD/task_budgets.hpp under the build tree's
+# generated/ folder (on every firmware target's include path) from the budgets.task_wcet_us of
+# boards/BOARD/board.json, one constant per task: board::budget::kControlUs for "control". The
+# task tables take their budgets from there, so the figure the kernel counts overruns against
+# and the one scripts/analyze checks are one number. Every build tree makes both boards' headers
+# (the native board and the SIL runner build the robot and relay apps too).
+function(pipenav_task_budgets board)
+  set(json_path ${CMAKE_SOURCE_DIR}/boards/${board}/board.json)
+  file(READ ${json_path} facts)
+  string(JSON count LENGTH "${facts}" budgets task_wcet_us)
+  set(text "// boards/${board}/task_budgets.hpp — generated from boards/${board}/board.json by CMake.\n")
+  string(APPEND text "#pragma once\n#include <stdint.h>\nnamespace board {\nnamespace budget {\n")
+  math(EXPR last "${count} - 1")
+  foreach(i RANGE ${last})
+    string(JSON task MEMBER "${facts}" budgets task_wcet_us ${i})
+    string(JSON us GET "${facts}" budgets task_wcet_us ${task})
+    string(SUBSTRING ${task} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${task} 1 -1 rest)
+    string(APPEND text "constexpr uint16_t k${first}${rest}Us = ${us};\n")
+  endforeach()
+  string(APPEND text "}  // namespace budget\n}  // namespace board\n")
+  file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/boards/${board}/task_budgets.hpp
+       CONTENT "${text}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${json_path})
+endfunction()
+pipenav_task_budgets(robot_mega2560)
+pipenav_task_budgets(relay_mega2560)
+
 add_library(pipenav_firmware_flags INTERFACE)
-target_include_directories(pipenav_firmware_flags INTERFACE ${CMAKE_SOURCE_DIR})
+target_include_directories(pipenav_firmware_flags INTERFACE ${CMAKE_SOURCE_DIR}
+                           ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(pipenav_firmware_flags INTERFACE
   PIPENAV_FW_VERSION="${PROJECT_VERSION}")
 if(PIPENAV_AVR)
   target_compile_definitions(pipenav_firmware_flags INTERFACE F_CPU=${PIPENAV_F_CPU}UL)
+  target_compile_options(pipenav_firmware_flags INTERFACE -mmcu=${PIPENAV_MCU})
+  target_link_options(pipenav_firmware_flags INTERFACE -mmcu=${PIPENAV_MCU})
 else()
   target_compile_definitions(pipenav_firmware_flags INTERFACE F_CPU=16000000UL PIPENAV_HOST=1)
 endif()
 
 add_library(pipenav_firmware_options INTERFACE)
-target_compile_options(pipenav_firmware_options INTERFACE
-  $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>
-  -ffunction-sections -fdata-sections
-  -Wall -Wextra -Wshadow -Wdouble-promotion -Werror)
+target_compile_options(pipenav_firmware_options INTERFACE ${PIPENAV_FIRMWARE_COMPILE_OPTIONS})
 if(PIPENAV_AVR)
   target_compile_options(pipenav_firmware_options INTERFACE -fstack-usage)
 endif()
@@ -40,6 +95,8 @@ if(PIPENAV_AVR)
   if(NOT PIPENAV_AVRDUDE)
     set(PIPENAV_AVRDUDE avrdude)
   endif()
+  # Debian's interpreter (the python3 on PATH may be another one): scripts/analyze --stack-txt.
+  find_program(PIPENAV_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
   set(PIPENAV_FLASH_PORT "/dev/ttyACM0" CACHE STRING "Serial port of the Arduino Mega 2560 bootloader")
   set(PIPENAV_FLASH_BAUD "115200" CACHE STRING "Bootloader baud rate (stk500v2 on the Mega: 115200)")
 
@@ -54,8 +111,9 @@ if(PIPENAV_AVR)
   endfunction()
 
   # pipenav_avr_image(NAME SOURCES ... LIBRARIES ...)
-  # Links build/<preset>/NAME.elf and writes NAME.hex, NAME.map, NAME.stack.txt (per-function stack use from
-  # -fstack-usage) and prints flash/RAM use. Adds the target `flash` that programs NAME.hex.
+  # Links build/<preset>/NAME.elf and writes NAME.hex, NAME.map, NAME.stack.txt (this image's
+  # functions: frame from -fstack-usage and the disassembly, depth with callees; scripts/analyze
+  # --stack-txt) and prints flash/RAM use. Adds the target `flash` that programs NAME.hex.
   function(pipenav_avr_image name)
     cmake_parse_arguments(IMG "" "" "SOURCES;LIBRARIES" ${ARGN})
     set(out ${CMAKE_BINARY_DIR}/${name})
@@ -70,10 +128,9 @@ if(PIPENAV_AVR)
       COMMAND ${CMAKE_OBJCOPY} -O ihex -R .eeprom $<TARGET_FILE:${name}>
               ${out}.hex
       COMMAND ${AVR_SIZE} --format=avr --mcu=${PIPENAV_MCU} $<TARGET_FILE:${name}>
-      COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
-              -DOUTPUT=${out}.stack.txt
-              -P ${CMAKE_SOURCE_DIR}/cmake/collect_stack_usage.cmake
-      BYPRODUCTS ${out}.hex ${out}.map
+      COMMAND ${PIPENAV_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/analyze --stack-txt ${out}.stack.txt
+              $<TARGET_FILE:${name}>
+      BYPRODUCTS ${out}.hex ${out}.map ${out}.stack.txt
       VERBATIM)
     add_custom_target(flash
       COMMAND ${PIPENAV_AVRDUDE} -c wiring -p m2560 -P ${PIPENAV_FLASH_PORT}

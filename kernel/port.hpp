@@ -25,7 +25,31 @@ void startTick(TickHandler handler);
 /// Free-running cycle counter (62.5 ns per count at 16 MHz), running from reset (before the
 /// tick starts), wraps after 2^32 cycles (268 s).
 /// Differences of two readings are exact while they are shorter than that. ISR-safe.
+/// Inline on the AVR (kernel/port/avr/interrupts.hpp): the dispatcher reads it four times a
+/// pass, and a call would cost as much as the read.
+#if defined(__AVR__)
+inline uint32_t cycles();
+/// The low 16 bits of cycles(), for intervals known to be shorter than 65536 cycles (4.096 ms):
+/// a third of the cost (no overflow check). ISR-safe.
+inline uint16_t cycles16();
+#else
 uint32_t cycles();
+inline uint16_t cycles16() { return static_cast<uint16_t>(cycles()); }
+#endif
+
+/// Cycle-counter windows of 65536 cycles (4.096 ms at 16 MHz) since reset, modulo 256: bits
+/// 16..23 of cycles(), read in one byte without a lock, so cheap enough for every edge of an
+/// interrupt source that limits its own rate (drivers/encoder/edge_guard.hpp). It advances in
+/// the cycle counter's overflow interrupt on the AVR: an ISR that runs back to back with
+/// higher priority can hold it still, which only makes a rate limit trip sooner. ISR-safe.
+#if defined(__AVR__)
+namespace detail {
+extern volatile uint16_t cycleCounterHigh;  // bits 16..31 of cycles(), Timer1's overflows
+}  // namespace detail
+inline uint8_t cycleWindow() { return static_cast<uint8_t>(detail::cycleCounterHigh); }
+#else
+uint8_t cycleWindow();
+#endif
 
 /// Disables interrupts and returns the previous state for restoreInterrupts(). ISR-safe.
 uint8_t lockInterrupts();
@@ -43,7 +67,11 @@ void sleepUntilInterrupt();
 void delayUs(uint16_t microseconds);
 
 /// False on the target; on the host true once the virtual clock driver wants run() to return.
+#if defined(__AVR__)
+inline bool stopRequested() { return false; }
+#else
 bool stopRequested();
+#endif
 
 /// Arms the watchdog with the given timeout in milliseconds (rounded down to what the hardware
 /// offers; AVR: 15, 30, 60, 120, 250, 500, 1000, 2000, 4000, 8000).

@@ -34,7 +34,8 @@ struct TaskStats {
 struct KernelStats {
   uint32_t ticks;                ///< tick interrupts since start()
   uint16_t tickOverruns;         ///< ticks that found the previous tick's work unfinished
-  uint16_t watchdogWithheld;     ///< tick passes after which the watchdog was not fed
+  uint16_t watchdogWithheld;     ///< tick passes after which the watchdog was not fed (a
+                                 ///< miss and the kWatchdogCleanPasses passes after it)
   uint32_t dispatchLastCycles;   ///< kernel time of the latest tick pass, tasks excluded
   uint32_t dispatchMaxCycles;    ///< worst kernel time of a tick pass, tasks excluded
   uint32_t dispatchTotalCycles;  ///< sum over all tick passes (for the mean)
@@ -49,7 +50,6 @@ struct KernelStats {
 /// Per-task bookkeeping the scheduler keeps in RAM beside the const table.
 struct TaskRuntime {
   TaskStats stats;
-  uint16_t countdownTicks;  ///< ticks left until the next release
 };
 
 /// The scheduler proper, independent of the table size. Use Scheduler<N>.
@@ -59,8 +59,13 @@ class SchedulerCore {
   /// Watchdog timeout armed by start(): a hung task or a persistent deadline miss resets the
   /// MCU after this long.
   static constexpr uint16_t kWatchdogTimeoutMs = 250;
+  /// After a tick pass with a deadline miss the watchdog is fed again only after this many
+  /// consecutive passes without one: an isolated miss costs 100 ms without feeding (less than
+  /// the timeout), misses that recur within 100 passes for the timeout reset the MCU (feeding
+  /// on every clean pass in between would keep a part that misses every few ticks alive).
+  static constexpr uint8_t kWatchdogCleanPasses = 100;
 
-  SchedulerCore(const TaskSpec* specs, TaskRuntime* runtime, uint8_t count);
+  SchedulerCore(const TaskSpec* specs, TaskRuntime* runtime, uint16_t* nextRelease, uint8_t count);
 
   /// Makes this the active scheduler, zeroes the tick count, arms the watchdog and starts the
   /// tick. Call once per image (host tests call it once per scheduler they make).
@@ -96,11 +101,15 @@ class SchedulerCore {
   static SchedulerCore* active() { return active_; }
 
  private:
-  void runTask(uint8_t index, uint32_t releaseTick, bool isPeriodicRelease);
+  void runTask(const TaskSpec& spec, TaskRuntime& rt, uint32_t releaseTick, bool isPeriodicRelease);
+  void releaseAndRun(uint32_t releaseTick, bool hasTick, uint16_t events, uint16_t& taskRuns);
   bool hasPendingWork() const;
 
   const TaskSpec* specs_;
   TaskRuntime* runtime_;
+  // Low 16 bits of each task's next periodic release tick, in an array of their own so that the
+  // release scan walks 2 bytes per task (periods are 16-bit, so the comparisons wrap safely).
+  uint16_t* nextRelease_;
   uint8_t count_;
 
   volatile uint16_t eventMask_ = 0;   // bit i: task i signalled
@@ -111,7 +120,11 @@ class SchedulerCore {
   volatile uint8_t ticksDuringPass_ = 0;
   volatile uint16_t tickOverruns_ = 0;
   uint32_t ticksDispatched_ = 0;  // dispatcher side: tick passes done
+  // The earliest nextReleaseTick of all periodic tasks: a tick pass before it with no event
+  // has nothing to run and skips the table (most passes of a table with long periods).
+  uint32_t earliestRelease_ = 0;
   uint16_t watchdogWithheld_ = 0;
+  uint8_t cleanPasses_ = kWatchdogCleanPasses;  // passes without a miss since the last miss
   uint32_t dispatchLastCycles_ = 0;
   uint32_t dispatchMaxCycles_ = 0;
   uint32_t dispatchTotalCycles_ = 0;
@@ -132,10 +145,12 @@ class Scheduler : public SchedulerCore {
   static_assert(N >= 1 && N <= SchedulerCore::kMaxTasks, "1..16 tasks");
 
  public:
-  explicit Scheduler(const TaskSpec (&specs)[N]) : SchedulerCore(specs, runtime_, N) {}
+  explicit Scheduler(const TaskSpec (&specs)[N])
+      : SchedulerCore(specs, runtime_, nextRelease_, N) {}
 
  private:
   TaskRuntime runtime_[N] = {};
+  uint16_t nextRelease_[N] = {};
 };
 
 }  // namespace kernel

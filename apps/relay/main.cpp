@@ -5,6 +5,7 @@
 #include "apps/common/console_service.hpp"
 #include "apps/common/device_health.hpp"
 #include "board.hpp"
+#include "boards/relay_mega2560/task_budgets.hpp"  // generated from its board.json
 #include "drivers/cc1200/radio_port.hpp"
 #include "kernel/assert.hpp"
 #include "kernel/port.hpp"
@@ -23,12 +24,12 @@ void consoleTask();
 
 enum TaskIndex : uint8_t { kAatTask, kDetTask, kHeartbeatTask, kConsoleTask };
 
-// name, function, period [ticks], offset [ticks], budget [us]
+// name, function, period [ticks], offset [ticks], budget [us] (boards/relay_mega2560/board.json)
 const kernel::TaskSpec kTasks[] = {
-    {"aat", &aatTask, 10, 2, 1000},
-    {"det", &detTask, 10, 7, 1000},
-    {"heartbeat", &heartbeatTask, 500, 0, 20},
-    {"console", &consoleTask, common::ConsoleService::kPeriodTicks, 1, 900},
+    {"aat", &aatTask, 10, 2, board::budget::kAatUs},
+    {"det", &detTask, 10, 7, board::budget::kDetUs},
+    {"heartbeat", &heartbeatTask, 500, 0, board::budget::kHeartbeatUs},
+    {"console", &consoleTask, common::ConsoleService::kPeriodTicks, 1, board::budget::kConsoleUs},
 };
 
 kernel::Scheduler<sizeof kTasks / sizeof kTasks[0]> scheduler(kTasks);
@@ -43,15 +44,15 @@ void onDetInterrupt() {
 }
 
 void appendDeviceHealth(common::TextBuffer& out) {
-  common::appendDeviceStatus(out, "aat", aat.status());
-  common::appendDeviceStatus(out, "det", det.status());
+  common::appendDeviceStatus(out, PN_FLASH_STRING("aat"), aat.status());
+  common::appendDeviceStatus(out, PN_FLASH_STRING("det"), det.status());
 }
 
 void formatDeviceLine(common::TextBuffer& out, uint8_t) {
-  out.append("devices");
+  out.append(PN_FLASH_STRING("devices"));
   appendDeviceHealth(out);
-  out.appendField("aat_rx", aat.packetsReceived());
-  out.appendField("det_rx", det.packetsReceived());
+  out.appendField(PN_FLASH_STRING("aat_rx"), aat.packetsReceived());
+  out.appendField(PN_FLASH_STRING("det_rx"), det.packetsReceived());
 }
 
 common::ConsoleService consoleService(&board::consoleWrite, scheduler, {1, &formatDeviceLine});

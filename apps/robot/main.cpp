@@ -7,6 +7,7 @@
 #include "apps/robot/motion_console.hpp"
 #include "apps/robot/sensor_fit.hpp"
 #include "board.hpp"
+#include "boards/robot_mega2560/task_budgets.hpp"  // generated from its board.json
 #include "drivers/analog/sensor_channel.hpp"
 #include "drivers/cc1200/radio_port.hpp"
 #include "kernel/assert.hpp"
@@ -85,16 +86,16 @@ enum TaskIndex : uint8_t {
   kConsoleTask
 };
 
-// name, function, period [ticks], offset [ticks], budget [us]
-// imu: a run that converts a sample measured up to 241 us in simavr with the IMU answering and
-// the encoders' and TWI's interrupts landing in it (docs/control.md, "CPU use at 200 Hz").
+// name, function, period [ticks], offset [ticks], budget [us]. The budgets are the board's
+// (boards/robot_mega2560/board.json, budgets.task_wcet_us), which scripts/analyze checks the
+// measured worst runs against: interrupts that land in a run count (docs/analyze.md).
 const kernel::TaskSpec kTasks[] = {
-    {"radio", &radioTask, 10, 2, 1000},
-    {"imu", &imuTask, 2, 0, 300},
-    {"control", &controlTask, kControlPeriodTicks, 0, 1500},
-    {"sensors", &sensorsTask, kSensorPeriodTicks, 3, 1500},
-    {"heartbeat", &heartbeatTask, 500, 0, 20},
-    {"console", &consoleTask, common::ConsoleService::kPeriodTicks, 1, 900},
+    {"radio", &radioTask, 10, 2, board::budget::kRadioUs},
+    {"imu", &imuTask, 2, 0, board::budget::kImuUs},
+    {"control", &controlTask, kControlPeriodTicks, 0, board::budget::kControlUs},
+    {"sensors", &sensorsTask, kSensorPeriodTicks, 3, board::budget::kSensorsUs},
+    {"heartbeat", &heartbeatTask, 500, 0, board::budget::kHeartbeatUs},
+    {"console", &consoleTask, common::ConsoleService::kPeriodTicks, 1, board::budget::kConsoleUs},
 };
 
 kernel::Scheduler<sizeof kTasks / sizeof kTasks[0]> scheduler(kTasks);
@@ -163,6 +164,13 @@ void takeMotionCommand() {
 // wheel PIDs, the phase logic), motors out. Idle keeps the bridges disarmed.
 void controlTask() {
   takeMotionCommand();
+  // An encoder edge source masked for a storm (docs/kernel.md, "Interrupt storms"): its counts
+  // are not to be trusted, so the command falls back to Idle, whose step disarms the bridges,
+  // and stays there until a new command after the source is back.
+  if (board::serviceEncoderGuards() && motionCommand.phase != robot::MotionPhase::Idle) {
+    motionCommand = {robot::MotionPhase::Idle, 0.0f, 0.0f, 0.0f};
+    controller.commandIsNew();
+  }
   const uint32_t now = kernel::port::cycles();
   const int32_t counts[3] = {board::Encoder1::count(), board::Encoder2::count(),
                              board::Encoder3::count()};
@@ -203,18 +211,18 @@ void sensorsTask() {
 }
 
 // ---- Status lines ----------------------------------------------------------------------------
-void appendSensor(common::TextBuffer& out, const char* name, const drivers::SensorChannel& s,
-                  uint8_t decimals) {
+void appendSensor(common::TextBuffer& out, kernel::FlashString name,
+                  const drivers::SensorChannel& s, uint8_t decimals) {
   out.append(' ').append(name).append('=');
   switch (s.status()) {
     case drivers::SensorStatus::NoSample:
-      out.append("none");
+      out.append(PN_FLASH_STRING("none"));
       break;
     case drivers::SensorStatus::Saturated:
-      out.append("sat");
+      out.append(PN_FLASH_STRING("sat"));
       break;
     case drivers::SensorStatus::BadCalibration:
-      out.append("badcal");
+      out.append(PN_FLASH_STRING("badcal"));
       break;
     case drivers::SensorStatus::BelowRange:
     case drivers::SensorStatus::AboveRange:
@@ -227,26 +235,36 @@ void appendSensor(common::TextBuffer& out, const char* name, const drivers::Sens
 }
 
 void appendDeviceHealth(common::TextBuffer& out) {
-  common::appendDeviceStatus(out, "radio", radio.status());
-  common::appendDeviceStatus(out, "imu", imuStatus());
+  common::appendDeviceStatus(out, PN_FLASH_STRING("radio"), radio.status());
+  common::appendDeviceStatus(out, PN_FLASH_STRING("imu"), imuStatus());
 }
 
 void formatDeviceLines(common::TextBuffer& out, uint8_t index) {
   if (index == 0) {
-    out.append("devices");
+    out.append(PN_FLASH_STRING("devices"));
     appendDeviceHealth(out);
-    out.appendField("radio_rx", radio.packetsReceived());
-    out.append(" motors=").append(board::Motors::isArmed() ? "armed" : "disarmed");
-    out.append(" phase=").appendUnsigned(static_cast<uint8_t>(controlOutputs.phase));
-    out.appendField("fault", static_cast<uint8_t>(controlOutputs.fault));
-    out.appendField("commands_refused", refusedCommands);
-    out.append(" encoder_invalid=").appendUnsigned(board::Encoder1::invalidTransitions());
+    out.appendField(PN_FLASH_STRING("radio_rx"), radio.packetsReceived());
+    out.append(PN_FLASH_STRING(" motors="))
+        .append(board::Motors::isArmed() ? PN_FLASH_STRING("armed") : PN_FLASH_STRING("disarmed"));
+    out.append(PN_FLASH_STRING(" phase="))
+        .appendUnsigned(static_cast<uint8_t>(controlOutputs.phase));
+    out.appendField(PN_FLASH_STRING("fault"), static_cast<uint8_t>(controlOutputs.fault));
+    out.appendField(PN_FLASH_STRING("commands_refused"), refusedCommands);
+    out.append(PN_FLASH_STRING(" encoder_invalid="))
+        .appendUnsigned(board::Encoder1::invalidTransitions());
     out.append(',').appendUnsigned(board::Encoder2::invalidTransitions());
     out.append(',').appendUnsigned(board::Encoder3::invalidTransitions());
-    out.append(" pump=").append(pump.sequencer().isRunning() ? "running" : "idle");
-    appendSensor(out, "battery_v", battery, 2);
+    uint16_t storms = 0;  // all edge sources together
+    for (uint8_t source = 0; source < board::kEncoderEdgeSources; ++source) {
+      storms = static_cast<uint16_t>(storms + board::encoderStorms(source));
+    }
+    out.appendField(PN_FLASH_STRING("encoder_storms"), storms);
+    out.append(PN_FLASH_STRING(" pump="))
+        .append(pump.sequencer().isRunning() ? PN_FLASH_STRING("running")
+                                             : PN_FLASH_STRING("idle"));
+    appendSensor(out, PN_FLASH_STRING("battery_v"), battery, 2);
   } else {
-    out.append("water");
+    out.append(PN_FLASH_STRING("water"));
     for (uint8_t i = 0; i < robot::kWaterSensorCount; ++i) {
       appendSensor(out, robot::waterSensorName(i), waterSensors[i], 2);
     }

@@ -13,6 +13,7 @@
 #include "drivers/avr/twi.hpp"
 #include "drivers/avr/usart.hpp"
 #include "drivers/cc1200/cc1200.hpp"
+#include "drivers/encoder/edge_guard.hpp"
 #include "drivers/encoder/quadrature.hpp"
 #include "drivers/motor/dc_motor.hpp"
 #include "drivers/mpu6050/mpu6050.hpp"
@@ -23,7 +24,7 @@
 namespace board {
 
 constexpr const char* kName = "robot_mega2560";
-constexpr uint32_t kCpuHz = 16000000UL;
+constexpr uint32_t kCpuHz = F_CPU;  // board.json f_cpu_hz, through the build's -DF_CPU
 constexpr uint32_t kConsoleBaud = 115200UL;
 
 // UART0 (D0/D1) through the 16U2 USB bridge: console now, HIL link later.
@@ -79,12 +80,18 @@ constexpr uint8_t kRangefinderAdcChannel = 6;
 /// CC1200 at SCK = F_CPU / 4 = 4 MHz, its GPIO0 on INT2 (falling edge: packet received/sent).
 using RadioSpi = avr::SpiMaster<4>;
 using Radio = drivers::Cc1200<RadioSpi, RadioCs, RadioMiso>;
+/// The radio's interrupt, derived from its pin (board.cpp static_asserts the vector below).
+constexpr int8_t kRadioInt = avr::extIntOf<RadioIrq>();
+static_assert(kRadioInt == 2, "PN_BOARD_RADIO_ISR routes INT2");
 /// Defines the radio interrupt's vector, calling `handler()` (main.cpp owns the radio object).
 #define PN_BOARD_RADIO_ISR(handler) PN_AVR_EXTINT_ISR(2, handler)
 
 /// MPU-6050 at 400 kHz, interrupt-driven; INT (active high, latched) on PCINT4.
 using ImuTwi = avr::TwiMaster<400000UL>;
 using Imu = drivers::Mpu6050<ImuTwi>;
+/// The IMU data-ready pin's pin-change group, derived from its pin.
+constexpr int8_t kImuPinChangeGroup = avr::pinChangeGroupOf<ImuInt>();
+static_assert(kImuPinChangeGroup == 0, "PN_BOARD_IMU_ISR routes PCINT0");
 /// Defines the IMU data-ready vector (PCINT0 group), calling `handler()` on every change of INT.
 #define PN_BOARD_IMU_ISR(handler) PN_AVR_PCINT_ISR(0, handler)
 /// Makes ImuInt an input and enables its pin-change interrupt.
@@ -93,6 +100,20 @@ void enableImuInterrupt();
 using Encoder1 = drivers::QuadratureEncoder<Encoder1A, Encoder1B>;
 using Encoder2 = drivers::QuadratureEncoder<Encoder2A, Encoder2B>;
 using Encoder3 = drivers::QuadratureEncoder<Encoder3A, Encoder3B>;
+/// Interrupt-storm limits of the encoder edges (docs/kernel.md, "Interrupt storms"). The motor
+/// runs free at about 10,000 rpm (Pololu 37D, 12 V): 16 cycles per channel per revolution, two
+/// edges each, 5,333 edges/s on one channel. Twice that is more than a channel can make: 44
+/// edges in a 4.096-ms window (10,742/s). A tripped source stays masked 122 windows (0.5 s).
+constexpr uint8_t kEncoderChannelMaxEdgesPerWindow = 44;
+constexpr uint8_t kEncoderStormHoldOffWindows = 122;
+/// Guarded edge sources: INT4 (encoder 1 A), INT5 (2 A), INT3 (3 A), PCINT2 (the B channels).
+constexpr uint8_t kEncoderEdgeSources = 4;
+/// Task context, periodically: unmasks a stormed source after its hold-off. True while any
+/// source is masked (its counts are not to be trusted: the app keeps the motors off).
+bool serviceEncoderGuards();
+/// Storms seen on edge source `source` (0..3, as above) since boot, saturating at 255.
+uint8_t encoderStorms(uint8_t source);
+
 /// 64 counts per motor revolution (both edges of both channels) x 19:1 gearbox; the world model
 /// uses the same figures (hil/sim/params/robot.yaml).
 constexpr float kEncoderCountsPerWheelRev = 64.0f * 19.0f;
@@ -113,7 +134,8 @@ constexpr uint8_t kBatteryAdcIndex = 5;
 
 using PumpAmplitudeTimer = avr::FastPwm<3, 1023>;  // 15.6 kHz, 10 bits
 using PumpDac = drivers::PwmDac<avr::TimerPwmChannel<PumpAmplitudeTimer, avr::PwmChannel::A>>;
-using Pump = drivers::MicroPump<avr::FastPwmClock<5>, PumpEnable, PumpDac>;
+using PumpClockTimer = avr::FastPwmClock<5>;  // OC5A
+using Pump = drivers::MicroPump<PumpClockTimer, PumpEnable, PumpDac>;
 
 /// Motion commands in the rig's frame format. The Mega board has no rig link yet: its SLCAN link
 /// on UART0 and the navigator's mission map come with later issues. On the bench, motion

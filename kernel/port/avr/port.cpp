@@ -22,11 +22,16 @@ namespace {
 constexpr uint8_t kTickPrescalerBits = _BV(CS01) | _BV(CS00);
 constexpr uint8_t kTickCompare = static_cast<uint8_t>(F_CPU / 64UL / 1000UL - 1UL);
 static_assert(F_CPU / 64UL % 1000UL == 0, "the tick must divide the CPU clock exactly");
+static_assert(kCyclesPerSecond == F_CPU, "the cycle counter runs at clk/1 (the board's f_cpu_hz)");
 
 TickHandler tickHandler = nullptr;
-volatile uint16_t cycleCounterHigh = 0;
 
 }  // namespace
+
+namespace detail {
+volatile uint16_t cycleCounterHigh = 0;
+}  // namespace detail
+using detail::cycleCounterHigh;
 
 void startTick(TickHandler handler) {
   tickHandler = handler;  // Timer1, the cycle counter, runs since boot (boot.S)
@@ -42,26 +47,12 @@ void startTick(TickHandler handler) {
   sei();
 }
 
-uint32_t cycles() {
-  const uint8_t state = lockInterrupts();
-  const uint16_t low = TCNT1;
-  uint16_t high = cycleCounterHigh;
-  // An overflow that happened after cli() but before the TCNT1 read is still pending.
-  if ((TIFR1 & _BV(TOV1)) != 0 && low < 0x8000U) {
-    ++high;
-  }
-  restoreInterrupts(state);
-  return (static_cast<uint32_t>(high) << 16) | low;
-}
-
 void sleepUntilInterrupt() {
   sleep_enable();
   // sei takes effect after the next instruction, so no interrupt slips in between.
   __asm__ __volatile__("sei\n\tsleep" ::: "memory");
   sleep_disable();
 }
-
-bool stopRequested() { return false; }
 
 void delayUs(uint16_t microseconds) {
   while (microseconds >= 10) {
@@ -102,5 +93,6 @@ void resetNow() {
 ISR(TIMER0_COMPA_vect) { kernel::port::tickHandler(); }
 
 ISR(TIMER1_OVF_vect) {
-  kernel::port::cycleCounterHigh = static_cast<uint16_t>(kernel::port::cycleCounterHigh + 1);
+  kernel::port::detail::cycleCounterHigh =
+      static_cast<uint16_t>(kernel::port::detail::cycleCounterHigh + 1);
 }
