@@ -92,7 +92,8 @@ avr_cycle_count_t SimavrMpu6050::onSampleClock(avr_t* avr, avr_cycle_count_t whe
   return when + avr->frequency / (rateHz == 0 ? 1000U : rateHz);
 }
 
-void SimavrEncoders::attach(avr_t* avr, const Channel (&pins)[3][2], double edgesPerSecond) {
+void SimavrEncoders::attach(avr_t* avr, const Channel (&pins)[3][2], double edgesPerSecond,
+                            double fromS) {
   avr_ = avr;
   bPort_ = pins[0][1].port;
   if (bPort_ == 'K') {
@@ -111,8 +112,9 @@ void SimavrEncoders::attach(avr_t* avr, const Channel (&pins)[3][2], double edge
     wheel.position = 0;
     avr_raise_irq(wheel.a, 0);
     avr_raise_irq(wheel.b, 0);
-    // The first edges after the firmware has set up its decoders (10 ms), staggered.
-    const double first = 0.01 * avr->frequency + periodCycles_ * w / 3.0;
+    // The first edges after the firmware has set up its decoders (10 ms), or from `fromS` (the
+    // wheels start when the motors do), staggered.
+    const double first = (fromS > 0.01 ? fromS : 0.01) * avr->frequency + periodCycles_ * w / 3.0;
     wheel.dueCycles = static_cast<double>(avr->cycle) + first;
     avr_cycle_timer_register(avr, static_cast<avr_cycle_count_t>(first), &SimavrEncoders::onEdge,
                              &wheel);

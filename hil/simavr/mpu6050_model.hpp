@@ -50,7 +50,7 @@ class SimavrEncoders {
   /// the wheels' edges are staggered by a third of an edge period so that they do not coincide.
   /// simavr 1.6's ATmega2560 has no pin-change interrupt on port K (PCINT16..23): when the B
   /// channels are there, this raises PCINT2 itself, as PCICR and PCMSK2 enable it.
-  void attach(avr_t* avr, const Channel (&pins)[3][2], double edgesPerSecond);
+  void attach(avr_t* avr, const Channel (&pins)[3][2], double edgesPerSecond, double fromS);
   uint64_t edges() const { return edges_; }
 
  private:

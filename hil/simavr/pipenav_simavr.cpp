@@ -14,6 +14,7 @@
 //   --adc         a constant voltage on an ADC input (0..15), in mV
 //   --mpu6050     an MPU-6050 at rest at TWI address 0x68, data-ready INT on PB4 (robot board)
 //   --encoders    quadrature edges on the robot board's three encoders, per wheel per second
+//   --encoders-from  when the edges start, in simulated seconds (default 0.01)
 //   --profile-from  from S seconds on, count the cycles asleep, in each ISR and in the rest
 //   --time        time every run of FUNCTION (an ELF function symbol, mangled or C++ name, e.g.
 //                 __vector_21): cycles from its first instruction until it returns, interrupts
@@ -70,7 +71,8 @@ constexpr uint32_t kDataSpaceOffset = 0x800000;  // avr-gcc places SRAM at 0x800
                "usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps]"
                " [--pty] [--uart-in TEXT] [--uart-in-file FILE] [--uart-in-at S]"
                " [--adc CHANNEL=MILLIVOLTS]..."
-               " [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S] [--profile-from S]"
+               " [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S] [--encoders-from S]"
+               " [--profile-from S]"
                " [--time FUNCTION]... [--hot N] [--stack]\n",
                problem);
   std::exit(2);
@@ -376,6 +378,7 @@ int main(int argc, char** argv) {
   double uartInputAtS = 0.01;
   bool withMpu6050 = false;
   double encoderEdgesPerSecond = 0.0;
+  double encodersFromS = 0.0;
   double profileFromS = -1.0;
   std::vector<std::string> timed;
   bool reportStack = false;
@@ -424,6 +427,12 @@ int main(int argc, char** argv) {
       encoderEdgesPerSecond = std::strtod(argv[++i], &end);
       if (*end != '\0' || !(std::fabs(encoderEdgesPerSecond) <= 100000.0)) {  // NaN too
         usage("--encoders needs edges per second per wheel, -100000..100000 (0 = none)");
+      }
+    } else if (arg == "--encoders-from" && i + 1 < argc) {
+      char* end = nullptr;
+      encodersFromS = std::strtod(argv[++i], &end);
+      if (*end != '\0' || !(encodersFromS >= 0.0 && encodersFromS <= 1e6)) {  // NaN too
+        usage("--encoders-from needs a time in seconds, 0..1e6");
       }
     } else if (arg == "--profile-from" && i + 1 < argc) {
       char* end = nullptr;
@@ -554,7 +563,7 @@ int main(int argc, char** argv) {
   if (encoderEdgesPerSecond != 0.0) {
     const pnsim::SimavrEncoders::Channel pins[3][2] = {
         {{'E', 4}, {'K', 0}}, {{'E', 5}, {'K', 1}}, {{'D', 3}, {'K', 2}}};
-    encoders.attach(avr, pins, encoderEdgesPerSecond);
+    encoders.attach(avr, pins, encoderEdgesPerSecond, encodersFromS);
   }
 
   static uart_pty_t pty;

@@ -39,11 +39,15 @@ def test_a_50k_edge_storm_is_masked_and_the_tick_keeps_its_rate(run_simavr, robo
 
 def test_edges_at_the_top_commanded_speed_never_trip_the_guard(run_simavr, robot_elf):
     # 1.5 m/s, the console's limit: 1.5 / 0.03 m / 2 pi * 1216 = 9677 edges per wheel per second.
-    run = run_simavr(robot_elf, 2.5, extra=("--mpu6050", "--encoders", "9700",
+    # The edges start at 2 s, when the wheels do: the first move waits for the gyro's start-up
+    # calibration with the wheels still (docs/control.md, "Gyro bias").
+    run = run_simavr(robot_elf, 4.5, extra=("--mpu6050", "--encoders", "9700",
+                                            "--encoders-from", "2.0",
                                             "--uart-in", "motion track 1.5\r\n"))
     assert run.returncode == 0 and run.state == "limit", run.stderr
     devices = [l for l in run.lines() if l.startswith("devices ")]
-    assert devices, run.uart
+    assert len(devices) >= 3, run.uart
     for line in devices:
         assert _storms(line) == 0, line
+    for line in devices[-2:]:
         assert " motors=armed phase=1 " in line, line

@@ -1,8 +1,8 @@
 """The robot image in simavr with the 200 Hz motion controller running: the MPU-6050 model on
 TWI, encoder edges at 0.2 m/s and `motion track 0.2` on the console. Asserts what the bench
 relies on (IMU up, phase 1, bridges armed, no deadline misses or budget overruns in steady
-state: after the first second) and that the CPU figures are present and consistent; the figures themselves are
-scripts/bench's `robot_cpu_200hz` line, not bounds here."""
+state: after the first second of motion) and that the CPU figures are present and consistent;
+the figures themselves are scripts/bench's `robot_cpu_200hz` line, not bounds here."""
 # SPDX-License-Identifier: Apache-2.0
 from __future__ import annotations
 
@@ -26,11 +26,14 @@ def _pct_fields(line: str) -> dict[str, float]:
 
 @pytest.fixture(scope="module")
 def tracking_run(robot_elf: Path, simavr_runner: Path) -> SimavrRun:
-    """One 3.9-s run: reports at about 1, 2 and 3 s, the model's profile from 2.2 s."""
+    """One 5.9-s run: the gyro's start-up calibration with the wheels still (the first move
+    waits for it: docs/control.md, "Gyro bias"), so the encoder edges start at 2 s as the
+    wheels do; reports at about 1..5 s, the last three in motion; the model's profile from
+    4.2 s."""
     args = [
-        str(simavr_runner), str(robot_elf), "--seconds", "3.9", "--mpu6050",
-        "--encoders", str(EDGES_PER_S), "--uart-in", "motion track 0.2\r\n",
-        "--profile-from", "2.2",
+        str(simavr_runner), str(robot_elf), "--seconds", "5.9", "--mpu6050",
+        "--encoders", str(EDGES_PER_S), "--encoders-from", "2.0",
+        "--uart-in", "motion track 0.2\r\n", "--profile-from", "4.2",
     ]
     proc = subprocess.run(args, capture_output=True, timeout=120)
     stderr = proc.stderr.decode(errors="replace")
@@ -47,8 +50,8 @@ def test_imu_answers_and_the_controller_tracks_with_bridges_armed(tracking_run):
     assert re.search(r" imu=ok$", lines[0]), lines[0]
     assert "ok motion phase=1 speed_mps=0.200" in lines, run.uart
     devices = [line for line in lines if line.startswith("devices ")]
-    assert len(devices) == 3, run.uart
-    for line in devices:
+    assert len(devices) == 5, run.uart
+    for line in devices[-3:]:
         assert " imu=ok " in line, line
         assert " motors=armed phase=1 fault=0 " in line, line
         assert " encoder_invalid=0,0,0 " in line, line
@@ -61,22 +64,23 @@ def test_no_deadline_misses_and_no_budget_overruns_in_steady_state(tracking_run)
     assert run.last_fields("kernel ")["wdt_withheld"] == 0
     for task in TASKS:
         reports = [line for line in run.lines() if line.startswith(f"task {task} ")]
-        assert len(reports) == 3, task
-        first = {k: int(v) for k, v in re.findall(r"(\w+)=(\d+)(?!\.)", reports[0])}
+        assert len(reports) == 5, task
+        # The third report is the first one after a second of motion.
+        first = {k: int(v) for k, v in re.findall(r"(\w+)=(\d+)(?!\.)", reports[2])}
         last = run.last_fields(f"task {task} ")
         assert last["deadline_misses"] == 0, reports[-1]
         assert last["budget_overruns"] == first["budget_overruns"], (
             f"{task} overran its budget after the first second: {reports}")
-        # In the first second one run may be over: the control step that enters phase 1, the
-        # console run that takes the command (docs/control.md, "CPU use at 200 Hz").
-        assert first["budget_overruns"] <= 1, reports[0]
+        # Before that one run may be over: the control step that enters phase 1, the console
+        # run that takes the command (docs/control.md, "CPU use at 200 Hz").
+        assert first["budget_overruns"] <= 1, reports[2]
 
 
 def test_cpu_lines_are_present_and_consistent(tracking_run):
     run = tracking_run
     lines = run.lines()
     cpu_lines = [line for line in lines if line.startswith("cpu ")]
-    assert len(cpu_lines) == 3, run.uart
+    assert len(cpu_lines) == 5, run.uart
     for number, cpu_line in enumerate(cpu_lines):
         cpu = _pct_fields(cpu_line)
         assert set(cpu) == {"busy_pct", "idle_pct", "tasks_pct", "dispatch_pct", "other_pct"}
@@ -92,6 +96,7 @@ def test_cpu_lines_are_present_and_consistent(tracking_run):
         assert _pct_fields(dispatch)["cpu_pct"] == cpu["dispatch_pct"]
         if number > 0:  # whole 1-s periods after the first report
             assert re.search(r" period_ms=(999|1000|1001) ", cpu_line), cpu_line
+        if number > 2:  # in motion
             assert shares["control"] > shares["imu"] > 0.0, shares
 
     # The model's own count: the firmware's busy share leaves out the ISRs that wake it from
