@@ -29,10 +29,6 @@ include(PipenavFirmware)
 
 add_subdirectory(kernel)
 add_subdirectory(drivers)
-if(NOT PIPENAV_AVR)
-  # The HIL frame protocol: the native board speaks it, and the host tools.
-  add_subdirectory(hil/protocol)
-endif()
 add_subdirectory(apps)
 add_subdirectory(boards)
 

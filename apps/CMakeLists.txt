@@ -9,7 +9,7 @@ pipenav_firmware_library(pipenav_apps_robot SOURCES robot/sensor_fit.cpp robot/m
                          robot/control/attitude_observer.cpp robot/control/wheel_pid.cpp
                          robot/control/stabiliser.cpp robot/control/motion_controller.cpp
                          robot/motion_console.cpp
-                         LIBRARIES pipenav_drivers pipenav_apps_common)
+                         LIBRARIES pipenav_drivers pipenav_apps_common pipenav_link)
 
 if(PIPENAV_TARGET STREQUAL "robot")
   pipenav_avr_image(pipenav-robot SOURCES robot/main.cpp

@@ -9,11 +9,11 @@ else()
 endif()
 foreach(board IN LISTS board_dirs)
   pipenav_firmware_library(pipenav_board_${board} SOURCES ${board}/board.cpp
-                           LIBRARIES pipenav_kernel pipenav_drivers)
+                           LIBRARIES pipenav_kernel pipenav_drivers pipenav_link)
   target_include_directories(pipenav_board_${board} PUBLIC ${board})
 endforeach()
 if(NOT PIPENAV_AVR)
   # The native board's devices are the host fakes, fed through its link to a rig.
   target_sources(pipenav_board_native PRIVATE native/link.cpp)
-  target_link_libraries(pipenav_board_native PUBLIC pipenav_drivers_host pipenav_hil_protocol)
+  target_link_libraries(pipenav_board_native PUBLIC pipenav_drivers_host)
 endif()

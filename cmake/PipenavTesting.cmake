@@ -26,7 +26,8 @@ function(pipenav_add_avr_compile_test name)
   endif()
   set(flags -mmcu=atmega2560 -std=c++14 -Os -fno-exceptions -fno-rtti -fno-threadsafe-statics
       -ffunction-sections -fdata-sections -Wall -Wextra -Wshadow -Wdouble-promotion -Werror
-      -DF_CPU=16000000UL -DPIPENAV_FW_VERSION="test" -I${CMAKE_SOURCE_DIR})
+      -DF_CPU=16000000UL -DPIPENAV_FW_VERSION="test" -I${CMAKE_SOURCE_DIR}
+      -I${CMAKE_SOURCE_DIR}/drivers/link/include)
   set(paths "")
   foreach(source IN LISTS T_SOURCES)
     list(APPEND paths ${CMAKE_SOURCE_DIR}/${source})

@@ -15,6 +15,13 @@ if(PIPENAV_AVR)
 endif()
 pipenav_firmware_library(pipenav_drivers SOURCES ${driver_sources} LIBRARIES pipenav_kernel)
 
+# The HIL link: the frame table and codec (docs/protocol.md) and the SLCAN framing, firmware code
+# that the boards and the rig (hil/) both link by name. Its include root is its own
+# (drivers/link/include, `#include "link/codec.hpp"`); tests/layering checks that no other path
+# reaches it.
+pipenav_firmware_library(pipenav_link SOURCES link/codec.cpp link/slcan.cpp)
+target_include_directories(pipenav_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/link/include)
+
 if(NOT PIPENAV_AVR)
   # Register-level chip fakes and the host bus types bound to them: used by the unit tests and by
   # the HIL world model. Host code: C++17 and the STL are fine here.

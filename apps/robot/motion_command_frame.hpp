@@ -1,4 +1,4 @@
-// apps/robot/motion_command_frame.hpp — a ControlCommand frame (hil/protocol) turned into the
+// apps/robot/motion_command_frame.hpp — a ControlCommand frame (drivers/link) turned into the
 // controller's MotionCommand and the turn geometry in force, with the plausibility check that
 // keeps an impossible fitting away from the turn generator.
 // SPDX-License-Identifier: Apache-2.0
@@ -7,7 +7,7 @@
 #include <stdint.h>
 
 #include "apps/robot/control/motion_command.hpp"
-#include "hil/protocol/frames.hpp"
+#include "link/frames.hpp"
 
 namespace robot {
 

@@ -15,8 +15,8 @@
 #include "drivers/motor/dc_motor.hpp"
 #include "drivers/mpu6050/mpu6050.hpp"
 #include "drivers/pump/micro_pump.hpp"
-#include "hil/protocol/frames.hpp"
 #include "link.hpp"
+#include "link/frames.hpp"
 
 namespace board {
 
@@ -80,7 +80,7 @@ using Pump = drivers::MicroPump<host::FakeClockOutput<1>, host::FakePin<31>, hos
 /// here), run before the board's own device work; set it before main() runs the firmware.
 void setRigClock(void (*clock)());
 
-/// Motion commands come from the rig over the link (hil/protocol ControlCommand).
+/// Motion commands come from the rig over the link (drivers/link ControlCommand).
 using ControlCommandFrame = hil::protocol::ControlCommand;
 /// True, filling `command`, once per new command from the rig.
 inline bool takeControlCommand(ControlCommandFrame& command) {

@@ -7,7 +7,7 @@
 
 #include <stdint.h>
 
-#include "hil/protocol/codec.hpp"
+#include "link/codec.hpp"
 
 namespace board {
 namespace link {

@@ -18,7 +18,7 @@
 #include "drivers/mpu6050/mpu6050.hpp"
 #include "drivers/pump/micro_pump.hpp"
 #include "drivers/pump/pwm_dac.hpp"
-#include "hil/protocol/frames.hpp"
+#include "link/frames.hpp"
 
 namespace board {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "hil/protocol/frames.hpp"
+#include "link/frames.hpp"
 
 namespace {
 
@@ -66,7 +66,9 @@ std::string makeDbc() {
     out << '\n';
   }
   out << '\n';
-  out << "CM_ " << quoted("pipenav HIL frame set, generated from hil/protocol/frames.hpp") << ";\n";
+  out << "CM_ "
+      << quoted("pipenav HIL frame set, generated from drivers/link/include/link/frames.hpp")
+      << ";\n";
   out << "CM_ BU_ Rig \"The Linux HIL rig: plant, world and radio-channel model\";\n";
   out << "CM_ BU_ Firmware \"The robot firmware (board, simavr or native)\";\n";
   for (const protocol::MessageInfo& message : protocol::kMessageInfo) {

@@ -10,7 +10,7 @@ find_package(Python REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
 # A shared module can only take position-independent objects from its static libraries.
-set_target_properties(pipenav_world pipenav_hil_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(pipenav_world pipenav_link PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # NO_EXTRAS: no link-time optimisation or stripping; the module is one translation unit over two
 # ordinary static libraries, so LTO would only lengthen the link.
@@ -18,4 +18,4 @@ pybind11_add_module(pipenav_hil NO_EXTRAS bindings.cpp)
 target_compile_features(pipenav_hil PRIVATE cxx_std_17)
 target_compile_options(pipenav_hil PRIVATE -Wall -Wextra -Wshadow -Werror)
 target_include_directories(pipenav_hil PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(pipenav_hil PRIVATE pipenav_world pipenav_hil_protocol)
+target_link_libraries(pipenav_hil PRIVATE pipenav_world pipenav_link)

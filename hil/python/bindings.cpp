@@ -1,5 +1,5 @@
 // hil/python/bindings.cpp — pipenav_hil, the Python module (pybind11) of the world model
-// (hil/sim) and of the HIL frame codec (hil/protocol) for the python-can rig.
+// (hil/sim) and of the HIL frame codec (drivers/link) for the python-can rig.
 // SPDX-License-Identifier: Apache-2.0
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -12,10 +12,10 @@
 #include <tuple>
 #include <vector>
 
-#include "hil/protocol/codec.hpp"
-#include "hil/protocol/frames.hpp"
 #include "hil/sim/scenario.hpp"
 #include "hil/sim/world.hpp"
+#include "link/codec.hpp"
+#include "link/frames.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -1082,7 +1082,7 @@ void bindCodec(py::module_& m) {
 PYBIND11_MODULE(pipenav_hil, m) {
   using namespace hil::python;
   m.doc() =
-      "pipenav HIL: the world model (hil/sim) and the CAN frame codec (hil/protocol) for the "
+      "pipenav HIL: the world model (hil/sim) and the CAN frame codec (drivers/link) for the "
       "python-can rig.";
   addExceptionType(m, "ScenarioError", PyExc_ValueError,
                    "A bad scenario or parameter file; attributes file, line, column (1-based, 0 "

@@ -11,5 +11,5 @@ target_include_directories(pipenav-sil PRIVATE ${CMAKE_SOURCE_DIR})
 set_source_files_properties(${CMAKE_SOURCE_DIR}/apps/robot/main.cpp PROPERTIES
   COMPILE_DEFINITIONS main=pipenavRobotMain
   COMPILE_OPTIONS "-std=c++14;-fno-exceptions;-fno-rtti;-fno-threadsafe-statics;-Wdouble-promotion")
-target_link_libraries(pipenav-sil PRIVATE pipenav_world pipenav_hil_protocol pipenav_board_native
+target_link_libraries(pipenav-sil PRIVATE pipenav_world pipenav_link pipenav_board_native
                       pipenav_apps_common pipenav_apps_robot)

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "hil/protocol/codec.hpp"
 #include "hil/sim/scenario.hpp"
 #include "hil/sim/world.hpp"
+#include "link/codec.hpp"
 
 namespace hil::sil {
 

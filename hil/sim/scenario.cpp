@@ -21,7 +21,7 @@ constexpr double kMaxSightM = 100.0;
 constexpr double kMaxScheduleS = 86400.0;
 /// Longest route distance a position-placed command may name.
 constexpr double kMaxRouteM = 100000.0;
-/// The ControlCommand frame's set-point ranges (hil/protocol/frames.hpp).
+/// The ControlCommand frame's set-point ranges (drivers/link/include/link/frames.hpp).
 constexpr double kMaxCommandSpeedMps = 1.5;
 constexpr long long kMaxTurnAngleDeg = 180;
 constexpr long long kMaxTurnAzimuthDeg = 180;

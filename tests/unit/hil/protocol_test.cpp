@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "hil/protocol/codec.hpp"
-#include "hil/protocol/frames.hpp"
+#include "link/codec.hpp"
+#include "link/frames.hpp"
 
 namespace {
 

@@ -1,5 +1,6 @@
-// hil/protocol/frames.hpp — the HIL frame set (classic CAN, 11-bit ids) between the firmware and
-// the rig, defined once as a table from which the structs, the codec and the .dbc are generated.
+// drivers/link/include/link/frames.hpp — the HIL frame set (classic CAN, 11-bit ids) between the
+// firmware and the rig, defined once as a table from which the structs, the codec and the .dbc
+// are generated.
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 

@@ -1,7 +1,7 @@
-// hil/protocol/codec.cpp — the HIL frame codec generated from the table in frames.hpp, packet
+// drivers/link/codec.cpp — the HIL frame codec generated from the table in frames.hpp, packet
 // segmentation and reassembly, the counting receiver.
 // SPDX-License-Identifier: Apache-2.0
-#include "hil/protocol/codec.hpp"
+#include "link/codec.hpp"
 
 #include <string.h>
 

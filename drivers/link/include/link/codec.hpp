@@ -1,11 +1,11 @@
-// hil/protocol/codec.hpp — encode/decode of the HIL frames, radio-packet segmentation and
-// reassembly, and the receiver that rejects and counts malformed frames.
+// drivers/link/include/link/codec.hpp — encode/decode of the HIL frames, radio-packet
+// segmentation and reassembly, and the receiver that rejects and counts malformed frames.
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <stdint.h>
 
-#include "hil/protocol/frames.hpp"
+#include "link/frames.hpp"
 
 // Firmware-safe C++14 like frames.hpp: no heap, no exceptions, nothing blocks, every call is
 // bounded (at most one frame's worth of work). Not ISR-safe: use one Receiver per task.
