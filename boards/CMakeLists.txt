@@ -14,6 +14,6 @@ foreach(board IN LISTS board_dirs)
 endforeach()
 if(NOT PIPENAV_AVR)
   # The native board's devices are the host fakes, fed through its link to a rig.
-  target_sources(pipenav_board_native PRIVATE native/link.cpp)
+  target_sources(pipenav_board_native PRIVATE native/link.cpp native/link_transport.cpp)
   target_link_libraries(pipenav_board_native PUBLIC pipenav_drivers_host)
 endif()

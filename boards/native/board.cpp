@@ -8,6 +8,7 @@
 
 #include "kernel/port.hpp"
 #include "kernel/port/host/virtual_clock.hpp"
+#include "link_transport.hpp"
 
 namespace board {
 namespace {
@@ -69,7 +70,8 @@ void runDevices() {
 }
 
 [[noreturn]] void usage(const char* program, const char* problem) {
-  std::fprintf(stderr, "%s: %s\nusage: %s [--seconds S]\n", program, problem, program);
+  std::fprintf(stderr, "%s: %s\nusage: %s [--seconds S] [--link SPEC]\n", program, problem,
+               program);
   std::exit(2);
 }
 
@@ -99,6 +101,7 @@ void enableDetInterrupt() { slot(1).isEnabled = true; }
 
 void initialize(int argc, char** argv) {
   double seconds = 10.0;
+  const char* linkSpec = nullptr;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) {
       char* end = nullptr;
@@ -106,6 +109,8 @@ void initialize(int argc, char** argv) {
       if (end == argv[i] || *end != '\0' || seconds < 0.0) {
         usage(argv[0], "--seconds needs a number >= 0");
       }
+    } else if (std::strcmp(argv[i], "--link") == 0 && i + 1 < argc) {
+      linkSpec = argv[++i];
     } else {
       usage(argv[0], "unknown argument");
     }
@@ -138,6 +143,15 @@ void initialize(int argc, char** argv) {
   }
   Adc::setResult(kBatteryAdcIndex,
                  static_cast<uint16_t>(3.0 / 5.0 * 1024.0 * Adc::kSamplesPerResult));
+  if (linkSpec != nullptr) {
+    std::string error;
+    std::unique_ptr<link::Transport> transport = link::openTransport(linkSpec, error);
+    if (!transport) {
+      std::fprintf(stderr, "%s: --link %s: %s\n", argv[0], linkSpec, error.c_str());
+      std::exit(4);
+    }
+    link::runOverTransport(std::move(transport));
+  }
 }
 
 uint8_t consoleWrite(const char* data, uint8_t length) {

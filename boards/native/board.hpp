@@ -69,7 +69,19 @@ constexpr float kEncoderCountsPerWheelRev = 64.0f * 19.0f;
 using Motor1 = drivers::DcMotor<host::FakePwmChannel<1, 799>, host::FakePin<21>, host::FakePin<22>>;
 using Motor2 = drivers::DcMotor<host::FakePwmChannel<2, 799>, host::FakePin<23>, host::FakePin<24>>;
 using Motor3 = drivers::DcMotor<host::FakePwmChannel<3, 799>, host::FakePin<25>, host::FakePin<26>>;
-using Motors = drivers::MotorEnable<host::FakePin<27>>;
+/// The bridges' enable line, gated by the link: while the rig link is lost (link_transport.hpp)
+/// arm() is refused, as a hardware interlock on the enable line would.
+struct Motors {
+  using Line = drivers::MotorEnable<host::FakePin<27>>;
+  static void initialize() { Line::initialize(); }
+  static void arm() {
+    if (!link::isMotorInterlocked()) {
+      Line::arm();
+    }
+  }
+  static void failsafe() { Line::failsafe(); }
+  static bool isArmed() { return Line::isArmed(); }
+};
 
 using Adc = host::FakeScanningAdc<6, 4>;
 constexpr uint8_t kBatteryAdcIndex = 5;
@@ -89,7 +101,10 @@ inline bool takeControlCommand(ControlCommandFrame& command) {
 
 /// Parses the command line and prepares the virtual clock:
 ///   --seconds S   stop after S simulated seconds (default 10; 0 = run until killed)
-/// Prints usage and exits with status 2 on anything else.
+///   --link SPEC   the rig link over a transport (link_transport.hpp): slcan:pty (a new
+///                 pseudo-terminal, its path printed), slcan:DEVICE or socketcan:IFACE; the
+///                 firmware then runs in lock-step with the rig's TimeSync frames
+/// Prints usage and exits with status 2 on anything else, 4 when the link cannot be opened.
 void initialize(int argc, char** argv);
 
 /// Console byte sink: writes to stdout (always takes everything).

@@ -30,6 +30,10 @@ struct State {
   uint8_t txPacketId = 0;
   uint32_t lastStatusMs = 0;
   kernel::SpscRing<protocol::ControlCommand, kControlCommandQueue> pendingCommands;
+  protocol::TimeSync timeSync = {0, 0, 0, 0};
+  bool hasTimeSync = false;
+  uint32_t transportErrors = 0;
+  bool isInterlocked = false;
 };
 
 State& state() {
@@ -156,8 +160,14 @@ void deliver(const protocol::Frame& frame, uint32_t nowMs) {
         ++s.counters.controlCommandsDropped;
       }
       break;
+    case protocol::MessageKind::TimeSync:
+      // In-process the rig's clock is the virtual clock and this goes unused; a transport
+      // (link_transport.cpp) takes it to pace the firmware.
+      s.timeSync = m.timeSync;
+      s.hasTimeSync = true;
+      break;
     default:
-      break;  // TimeSync (the rig's clock is the virtual clock), Rangefinder (not fitted yet)
+      break;  // Rangefinder (not fitted yet)
   }
 }
 
@@ -225,7 +235,8 @@ uint8_t collect(protocol::Frame* out, uint8_t capacity, uint32_t nowMs) {
     status.flags = 0;
     status.cpuLoadPercent = 0;  // virtual time does not pass inside tasks on the native board
     status.lastAssertId = kernel::lastAssertId();
-    status.protocolErrors = s.receiver.errors().total();
+    const uint32_t errorsTotal = s.receiver.errors().total() + s.transportErrors;
+    status.protocolErrors = static_cast<uint16_t>(errorsTotal > 0xFFFFU ? 0xFFFFU : errorsTotal);
     if (protocol::encode(status, frame) == protocol::Error::None) {
       push(out, capacity, count, frame);
     }
@@ -245,6 +256,27 @@ uint8_t collect(protocol::Frame* out, uint8_t capacity, uint32_t nowMs) {
 bool takeControlCommand(protocol::ControlCommand& command) {
   return state().pendingCommands.pop(command);
 }
+
+bool takeTimeSync(protocol::TimeSync& sync) {
+  State& s = state();
+  if (!s.hasTimeSync) {
+    return false;
+  }
+  s.hasTimeSync = false;
+  sync = s.timeSync;
+  return true;
+}
+
+void setTransportErrors(uint32_t count) { state().transportErrors = count; }
+
+void setMotorInterlock(bool isInterlocked) {
+  state().isInterlocked = isInterlocked;
+  if (isInterlocked) {
+    Motors::failsafe();
+  }
+}
+
+bool isMotorInterlocked() { return state().isInterlocked; }
 
 const protocol::ErrorCounters& errors() { return state().receiver.errors(); }
 

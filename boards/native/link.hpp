@@ -41,6 +41,18 @@ uint8_t collect(hil::protocol::Frame* out, uint8_t capacity, uint32_t nowMs);
 constexpr uint8_t kControlCommandQueue = 4;
 bool takeControlCommand(hil::protocol::ControlCommand& command);
 
+/// The latest TimeSync the rig sent (true once per new one): a transport paces the firmware by it.
+bool takeTimeSync(hil::protocol::TimeSync& sync);
+
+/// Errors below the frames (bad SLCAN lines) that the transport counted: FirmwareStatus's
+/// protocolErrors carries them with the decoder's.
+void setTransportErrors(uint32_t count);
+
+/// The link's hold on the motor bridges: while set (the link is lost), Motors::arm() is refused
+/// and the bridges are cut at once, whatever the application asks.
+void setMotorInterlock(bool isInterlocked);
+bool isMotorInterlocked();
+
 /// Frames the link rejected, by kind.
 const hil::protocol::ErrorCounters& errors();
 LinkCounters counters();

@@ -1079,6 +1079,10 @@ void bindCodec(py::module_& m) {
 
 #undef PN_PY_IGNORE
 
+namespace hil::python {
+void bindRigSession(py::module_& m);  // rig_session.cpp
+}
+
 PYBIND11_MODULE(pipenav_hil, m) {
   using namespace hil::python;
   m.doc() =
@@ -1095,4 +1099,5 @@ PYBIND11_MODULE(pipenav_hil, m) {
   bindScenario(m);
   bindWorld(m);
   bindCodec(m);
+  bindRigSession(m);
 }
