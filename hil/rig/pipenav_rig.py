@@ -130,6 +130,9 @@ class FaultyWire:
         self.delayed: list[tuple[int, bytes]] = []
         self.counts = {"dropped": 0, "duplicated": 0, "corrupted": 0, "delayed": 0}
 
+    def is_cut(self, now_ms: int) -> bool:
+        return self.faults.cut_at_ms is not None and now_ms >= self.faults.cut_at_ms
+
     def apply(self, frames: list[tuple[int, bytes]], now_ms: int) -> list[tuple[int, bytes]]:
         f = self.faults
         if f.cut_at_ms is not None and now_ms >= f.cut_at_ms:
@@ -390,6 +393,8 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
     last_frame = "none"
     trajectory: list[tuple] = []
     error: Optional[str] = None
+    after_cut: Optional[dict] = None
+    loop_wall_s: Optional[float] = None
     time_sync = hil.TimeSync(simTimeMs=0, protocolVersion=hil.PROTOCOL_VERSION, mode=0, stepMs=1)
     bar = Progress(f"{target.name} {scenario.name}", progress)
 
@@ -408,6 +413,10 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
             time_sync.simTimeMs = now
             step = session.frames(now) + [hil.encode(time_sync)]
             step = wire.apply(step, now)
+            if wire.is_cut(now):
+                loop_wall_s = time.monotonic() - wall_start
+                after_cut = listen_after_cut(target, now, observer)
+                break
             step_start = time.monotonic()
             if step:
                 target.send_step(step)
@@ -450,7 +459,7 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
         error = str(e)
         failures.append(error)
     finally:
-        wall_s = time.monotonic() - wall_start
+        wall_s = loop_wall_s if loop_wall_s is not None else time.monotonic() - wall_start
         bar.done()
         target.stop()
     counters = session.counters()
@@ -458,6 +467,10 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
         failures.append("protocol errors on the link")
     if session.jammed:
         failures.append("the robot jammed")
+    if after_cut is not None:
+        failures.append(f"the link was cut at {after_cut['cut_at_ms']} ms (fault injection)")
+        if after_cut["motors_off_after_ms"] is None:
+            failures.append("the motors were still commanded after the link was cut")
     sections = json.loads(session.sections())
     ticks = len(round_trips)
     link = {
@@ -486,6 +499,7 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
         "ticks_per_s": ticks / wall_s if wall_s > 0 else None,
         "faults": wire.counts,
         "error": error,
+        "after_cut": after_cut,
     }
     sim_s = session.time_s
     report = {
@@ -494,7 +508,8 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
         "scenario": scenario.name,
         "scenario_file": scenario_path,
         "seed": session.seed,
-        "stop_reason": session.stop_reason or ("link error" if error else ""),
+        "stop_reason": ("link cut" if after_cut is not None
+                        else session.stop_reason or ("link error" if error else "")),
         "sim_time_s": sim_s,
         "wall_time_s": wall_s,
         "realtime_factor": sim_s / wall_s if wall_s > 0 else 0.0,
@@ -508,6 +523,50 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
     if plots is not None:
         write_plot(plots, scenario.name, trajectory, report)
     return report
+
+
+#: Wall time the rig listens after cutting the link: the firmware's wait for a TimeSync
+#: (boards/native/link_transport.hpp, kSyncWaitMs = 1 s) plus its watchdog, with margin.
+CUT_LISTEN_S = 3.0
+
+
+def listen_after_cut(target: Target, cut_ms: int,
+                     observer: Optional[Callable[[int, int, bytes], None]]) -> dict:
+    """After the link is cut at `cut_ms` (nothing more sent), what the firmware still says:
+    its motor commands by its own simulated time (TickAck), and when the motors went off."""
+    end = time.monotonic() + CUT_LISTEN_S
+    firmware_ms = cut_ms
+    frames = 0
+    motor_commands = []
+    while time.monotonic() < end:
+        message = target.bus.recv(timeout=0.1)
+        if message is None or message.is_extended_id or message.is_remote_frame:
+            continue
+        data = bytes(message.data)
+        frames += 1
+        if observer is not None:
+            observer(firmware_ms, message.arbitration_id, data)
+        try:
+            decoded = hil.decode(message.arbitration_id, data)
+        except ValueError:
+            continue
+        if message.arbitration_id == TICK_ACK:
+            firmware_ms = decoded.simTimeMs
+        elif message.arbitration_id == hil.MotorCommand.ID:
+            motor_commands.append((firmware_ms, (decoded.motor0DutyPermille,
+                                                 decoded.motor1DutyPermille,
+                                                 decoded.motor2DutyPermille)))
+    off_at = None
+    for at_ms, duties in motor_commands:
+        if any(duties):
+            off_at = None
+        elif off_at is None:
+            off_at = at_ms
+    return {"cut_at_ms": cut_ms, "frames": frames, "motor_commands": len(motor_commands),
+            "firmware_time_ms": firmware_ms,
+            "last_duties_permille": list(motor_commands[-1][1]) if motor_commands else None,
+            "motors_off_at_ms": off_at,
+            "motors_off_after_ms": None if off_at is None else off_at - cut_ms}
 
 
 def write_plot(directory: Path, name: str, trajectory: list[tuple], report: dict) -> None:

@@ -95,3 +95,10 @@ def reset_test_elf() -> Path:
 @pytest.fixture(scope="session")
 def peripherals_elf() -> Path:
     return _require(BUILD / "robot" / "pipenav-peripherals-test.elf")
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption(
+        "--hil-target", action="append", default=[], metavar="TARGET",
+        help="a bench target for the HIL regression (serial:DEVICE[@BAUD] or socketcan:IFACE); "
+             "may be given more than once; without it the bench tests are skipped")
