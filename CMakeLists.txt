@@ -3,10 +3,11 @@
 cmake_minimum_required(VERSION 3.25)
 project(pipenav VERSION 0.1.0 LANGUAGES C CXX ASM)
 
-set(PIPENAV_TARGET "host" CACHE STRING "What this build tree makes: robot, relay, native or host")
-set_property(CACHE PIPENAV_TARGET PROPERTY STRINGS robot relay native host)
+set(PIPENAV_TARGET "host" CACHE STRING
+    "What this build tree makes: robot, robot_hil, relay, native or host")
+set_property(CACHE PIPENAV_TARGET PROPERTY STRINGS robot robot_hil relay native host)
 
-if(PIPENAV_TARGET MATCHES "^(robot|relay)$")
+if(PIPENAV_TARGET MATCHES "^(robot|robot_hil|relay)$")
   if(NOT CMAKE_SYSTEM_PROCESSOR STREQUAL "avr")
     message(FATAL_ERROR "PIPENAV_TARGET=${PIPENAV_TARGET} needs the AVR toolchain: "
                         "configure with the '${PIPENAV_TARGET}' preset (cmake/avr-gcc.cmake)")
@@ -15,7 +16,8 @@ if(PIPENAV_TARGET MATCHES "^(robot|relay)$")
 elseif(PIPENAV_TARGET MATCHES "^(native|host)$")
   set(PIPENAV_AVR OFF)
 else()
-  message(FATAL_ERROR "PIPENAV_TARGET must be robot, relay, native or host, not '${PIPENAV_TARGET}'")
+  message(FATAL_ERROR
+          "PIPENAV_TARGET must be robot, robot_hil, relay, native or host, not '${PIPENAV_TARGET}'")
 endif()
 
 # C++14 is the language of all firmware code (avr-gcc 5.4 defaults to C++98); host tools and

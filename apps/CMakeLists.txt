@@ -14,6 +14,11 @@ pipenav_firmware_library(pipenav_apps_robot SOURCES robot/sensor_fit.cpp robot/m
 if(PIPENAV_TARGET STREQUAL "robot")
   pipenav_avr_image(pipenav-robot SOURCES robot/main.cpp
                     LIBRARIES pipenav_board_robot_mega2560 pipenav_apps_common pipenav_apps_robot)
+elseif(PIPENAV_TARGET STREQUAL "robot_hil")
+  # The HIL image: the same robot app over the link-fed board (boards/robot_mega2560_hil).
+  pipenav_avr_image(pipenav-robot-hil SOURCES robot/main.cpp
+                    LIBRARIES pipenav_board_robot_mega2560_hil pipenav_apps_common
+                              pipenav_apps_robot)
 elseif(PIPENAV_TARGET STREQUAL "relay")
   pipenav_avr_image(pipenav-relay SOURCES relay/main.cpp
                     LIBRARIES pipenav_board_relay_mega2560 pipenav_apps_common)

@@ -2,6 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 if(PIPENAV_TARGET STREQUAL "robot")
   set(board_dirs robot_mega2560)
+elseif(PIPENAV_TARGET STREQUAL "robot_hil")
+  set(board_dirs robot_mega2560_hil)
 elseif(PIPENAV_TARGET STREQUAL "relay")
   set(board_dirs relay_mega2560)
 else()

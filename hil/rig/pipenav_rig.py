@@ -34,7 +34,9 @@ TIME_SYNC = hil.TimeSync.ID
 TICK_ACK = hil.TickAck.ID
 NATIVE_BINARY = BUILD / "native" / "apps" / "pipenav-robot-native"
 SIMAVR_RUNNER = BUILD / "host" / "hil" / "simavr" / "pipenav-simavr"
-SIMAVR_IMAGE = BUILD / "robot-hil" / "pipenav-robot-hil.elf"
+SIMAVR_IMAGE = BUILD / "robot_mega2560_hil" / "pipenav-robot-hil.elf"
+#: The simavr run's own limit of simulated time; the rig stops it long before.
+SIMAVR_LIMIT_S = 100000
 
 #: Wall time the rig waits for the firmware's TickAck of a step before it gives up.
 DEFAULT_STEP_TIMEOUT_S = 5.0
@@ -295,6 +297,29 @@ class NativeSocketcanTarget(ProcessTarget):
             raise
 
 
+class SimavrTarget(ProcessTarget):
+    """The AVR HIL image (robot_mega2560_hil preset) in the project's simavr runner, UART0 on a
+    pty the runner makes; python-can slcan at the image's 1 Mbaud."""
+
+    name = "simavr"
+    link_pattern = re.compile(r"uart0-pty (\S+)")
+
+    def __init__(self, profile_from_s: Optional[float] = None):
+        super().__init__()
+        self.profile_from_s = profile_from_s
+
+    def start(self, log_dir):
+        for path, preset in ((SIMAVR_RUNNER, "host"), (SIMAVR_IMAGE, "robot_mega2560_hil")):
+            if not path.exists():
+                raise RigError(f"target simavr: {path} is missing: scripts/build {preset}")
+        self.argv = [str(SIMAVR_RUNNER), str(SIMAVR_IMAGE), "--pty", "--seconds",
+                     str(SIMAVR_LIMIT_S)]
+        if self.profile_from_s is not None:
+            self.argv += ["--profile-from", str(self.profile_from_s)]
+        pty = self.launch(log_dir)
+        self.bus = FastSlcanBus(channel=pty, ttyBaudrate=1000000, sleep_after_open=0)
+
+
 class SerialTarget(Target):
     """A board running the HIL image behind a serial device (SLCAN)."""
 
@@ -336,7 +361,6 @@ def make_target(spec: str) -> Target:
     if spec == "native-socketcan" or spec.startswith("native-socketcan:"):
         return NativeSocketcanTarget(spec.partition(":")[2] or "vcan0")
     if spec == "simavr":
-        from simavr_target import SimavrTarget  # the AVR HIL image in the project's runner
         return SimavrTarget()
     if spec.startswith("serial:") and len(spec) > 7:
         device, _, baud = spec[7:].partition("@")

@@ -1,0 +1,405 @@
+// boards/robot_mega2560_hil/board.cpp — the SLCAN link on UART0, the link-fed sources and the
+// lock-step gate of the robot's HIL board (see board.hpp, docs/hil-rig.md).
+// SPDX-License-Identifier: Apache-2.0
+#include "board.hpp"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <avr/wdt.h>
+
+#include "kernel/assert.hpp"
+#include "kernel/port.hpp"
+#include "kernel/spsc_ring.hpp"
+#include "link/codec.hpp"
+#include "link/slcan.hpp"
+
+void pnHilImuNotify();  // PN_BOARD_IMU_ISR in the app
+
+/// The link's counters, by name for the simavr runner's --read (extern "C": unmangled).
+extern "C" {
+volatile uint8_t pnHilLastLineError = 0;
+volatile uint16_t pnHilBadLines = 0;
+volatile uint16_t pnHilUartErrors = 0;
+volatile uint32_t pnHilSteps = 0;
+}
+
+namespace board {
+namespace {
+
+namespace protocol = hil::protocol;
+namespace slcan = hil::protocol::slcan;
+
+constexpr float kGravityMps2 = 9.80665f;
+constexpr float kRadPerCentidegree = 3.14159265f / 18000.0f;
+constexpr float kBatteryDividerRatio = 0.25f;  // 30 k / 10 k, apps/robot/sensor_fit
+constexpr uint16_t kStatusPeriodTicks = 100;
+constexpr uint8_t kPendingFrames = 16;  // frames of one step, applied at its TimeSync
+constexpr uint8_t kTickCompare = 249;   // the kernel's Timer0 TOP (1 ms at clk/64)
+constexpr uint8_t kTimer0Clock = _BV(CS01) | _BV(CS00);
+/// The link watchdog: Timer2 (clk/1024, an overflow every 16.384 ms of the MCU's own time)
+/// feeds the hardware watchdog while a TimeSync came within this many overflows (~1 s); after
+/// that the kernel's watchdog (250 ms) resets the MCU, and a reset leaves the motors off.
+constexpr uint8_t kLinkLossOverflows = 61;
+
+// Everything the link touches runs in the UART and Timer0 ISRs, with interrupts off.
+struct Link {
+  slcan::Parser parser;
+  protocol::Receiver receiver{protocol::Node::Firmware};
+  protocol::Frame pending[kPendingFrames];
+  uint8_t pendingCount = 0;
+  uint16_t pendingDropped = 0;
+  // Sources.
+  drivers::mpu6050::ImuSample imu = {{0.0f, 0.0f, 9.81f}, {0.0f, 0.0f, 0.0f}, 25.0f};
+  bool hasImu = false;
+  bool isImuNew = false;
+  int16_t encoderLast[3] = {0, 0, 0};
+  int32_t encoderCount[3] = {0, 0, 0};
+  bool hasEncoders = false;
+  uint16_t adc[6] = {0, 0, 0, 0, 0, 0};
+  kernel::SpscRing<protocol::ControlCommand, 4> commands;
+  uint16_t commandsDropped = 0;
+  // Lock-step.
+  bool hasStarted = false;      // a TimeSync came: from now on only TimeSyncs feed the watchdog
+  bool hasPendingSync = false;  // a TimeSync that came before the kernel started its tick
+  protocol::TimeSync pendingSync = {0, 0, 0, 0};
+  uint32_t stepStartMs = 0;
+  uint16_t ticksLeft = 0;  // ticks still to run in this step
+  uint16_t ticksSinceStatus = 0;
+  uint8_t framesThisStep = 0;
+  uint16_t consoleDropped = 0;
+  volatile uint8_t overflowsSinceSync = 0;
+};
+Link link;
+
+// Transmit ring of UART0 (a step's frames are ~80 bytes).
+kernel::SpscRing<uint8_t, 128> txRing;
+
+void startTransmit() { UCSR0B |= _BV(UDRIE0); }
+
+void sendBytes(const char* data, uint8_t length) {
+  for (uint8_t i = 0; i < length; ++i) {
+    txRing.push(static_cast<uint8_t>(data[i]));  // sized for a step: a full ring drops
+  }
+  startTransmit();
+}
+
+void sendFrame(const protocol::Frame& frame) {
+  char line[slcan::kMaxFrameLineBytes];
+  sendBytes(line, slcan::formatFrame(frame, line));
+  if (link.framesThisStep < 255) {
+    ++link.framesThisStep;
+  }
+}
+
+void applyImuAccel(const protocol::ImuAccel& m) {
+  link.imu.accelMps2[0] = static_cast<float>(m.accelXMg) * (0.001f * kGravityMps2);
+  link.imu.accelMps2[1] = static_cast<float>(m.accelYMg) * (0.001f * kGravityMps2);
+  link.imu.accelMps2[2] = static_cast<float>(m.accelZMg) * (0.001f * kGravityMps2);
+  link.imu.temperatureDegC = static_cast<float>(m.dieTemperatureDegC);
+}
+
+void applyImuGyro(const protocol::ImuGyro& m) {
+  link.imu.gyroRadPerS[0] = static_cast<float>(m.gyroXCdps) * kRadPerCentidegree;
+  link.imu.gyroRadPerS[1] = static_cast<float>(m.gyroYCdps) * kRadPerCentidegree;
+  link.imu.gyroRadPerS[2] = static_cast<float>(m.gyroZCdps) * kRadPerCentidegree;
+  link.hasImu = true;
+  link.isImuNew = true;
+}
+
+void applyEncoders(const protocol::EncoderCounts& m) {
+  const int16_t counts[3] = {m.wheel0Counts, m.wheel1Counts, m.wheel2Counts};
+  for (uint8_t i = 0; i < 3; ++i) {
+    if (link.hasEncoders) {  // the first frame is the reference, not a movement
+      link.encoderCount[i] += static_cast<int16_t>(counts[i] - link.encoderLast[i]);
+    }
+    link.encoderLast[i] = counts[i];
+  }
+  link.hasEncoders = true;
+}
+
+void applyAdc(const protocol::AdcBattery& m) {
+  const float batteryAtAdcV = static_cast<float>(m.batteryMv) * 0.001f * kBatteryDividerRatio;
+  link.adc[kBatteryAdcIndex] =
+      static_cast<uint16_t>(batteryAtAdcV / 5.0f * 1024.0f * Adc::kSamplesPerResult);
+  for (uint8_t i = 0; i < 5; ++i) {
+    link.adc[i] = static_cast<uint16_t>(m.waterRaw[i] * Adc::kSamplesPerResult);
+  }
+}
+
+void apply(const protocol::Frame& frame) {
+  protocol::Message m;
+  if (link.receiver.accept(frame, link.stepStartMs, m) != protocol::Error::None) {
+    return;  // counted in the receiver's errors, reported in FirmwareStatus
+  }
+  switch (m.kind) {
+    case protocol::MessageKind::ImuAccel:
+      applyImuAccel(m.imuAccel);
+      break;
+    case protocol::MessageKind::ImuGyro:
+      applyImuGyro(m.imuGyro);
+      break;
+    case protocol::MessageKind::EncoderCounts:
+      applyEncoders(m.encoderCounts);
+      break;
+    case protocol::MessageKind::AdcBattery:
+      applyAdc(m.adcBattery);
+      break;
+    case protocol::MessageKind::ControlCommand:
+      if (!link.commands.push(m.controlCommand) && link.commandsDropped < 0xFFFFU) {
+        ++link.commandsDropped;
+      }
+      break;
+    default:
+      break;  // radio packets: the HIL radio source is not built yet
+  }
+}
+
+// Starts the step of a TimeSync: the frames before it are applied, then the kernel's clocks
+// run for stepMs ticks: Timer1 (the cycle counter) and Timer0 (the tick) from one tick before
+// the compare, so the kernel sees whole ticks and cycles() advances 16,000 per tick.
+void startStep(const protocol::TimeSync& sync) {
+  for (uint8_t i = 0; i < link.pendingCount; ++i) {
+    apply(link.pending[i]);
+  }
+  link.pendingCount = 0;
+  if (link.isImuNew) {
+    link.isImuNew = false;
+    pnHilImuNotify();
+  }
+  link.hasStarted = true;
+  wdt_reset();
+  link.overflowsSinceSync = 0;  // the rig is there: Timer2 may feed the watchdog again
+  link.stepStartMs = sync.simTimeMs;
+  ++pnHilSteps;
+  link.ticksLeft = sync.stepMs == 0 ? 1 : sync.stepMs;
+  link.framesThisStep = 0;
+  TCNT0 = kTickCompare - 1;  // the tick compare at the next timer clock
+  TIFR0 = _BV(OCF0A) | _BV(OCF0B);
+  TCCR0B = kTimer0Clock;
+  TCCR1B = _BV(CS10);
+}
+
+void onLine(slcan::LineKind kind) {
+  if (kind == slcan::LineKind::Frame) {
+    const protocol::Frame& frame = link.parser.frame();
+    if (frame.id == protocol::kTimeSyncId) {
+      protocol::Message m;
+      if (link.receiver.accept(frame, link.stepStartMs, m) == protocol::Error::None &&
+          m.kind == protocol::MessageKind::TimeSync && link.ticksLeft == 0) {
+        if ((TIMSK0 & _BV(OCIE0A)) == 0) {  // the kernel has not started its tick yet
+          link.pendingSync = m.timeSync;
+          link.hasPendingSync = true;
+        } else {
+          startStep(m.timeSync);
+        }
+      }
+      return;
+    }
+    if (link.pendingCount < kPendingFrames) {
+      link.pending[link.pendingCount++] = frame;
+    } else if (link.pendingDropped < 0xFFFFU) {
+      ++link.pendingDropped;
+    }
+    return;
+  }
+  char reply[8];
+  sendBytes(reply, slcan::reply(kind, reply));
+}
+
+int16_t dutyPermille(uint16_t counts, bool inA, bool inB) {
+  if (!Motors::isArmed() || inA == inB) {
+    return 0;
+  }
+  const int16_t magnitude = static_cast<int16_t>(static_cast<uint32_t>(counts) * 1000U / 799U);
+  return inA ? magnitude : static_cast<int16_t>(-magnitude);
+}
+
+// The end of a step: the firmware's outputs as frames, TickAck last.
+void endStep() {
+  protocol::Frame frame;
+  protocol::MotorCommand motors;
+  using PwmA = avr::TimerPwmChannel<MotorTimer, avr::PwmChannel::A>;
+  using PwmB = avr::TimerPwmChannel<MotorTimer, avr::PwmChannel::B>;
+  using PwmC = avr::TimerPwmChannel<MotorTimer, avr::PwmChannel::C>;
+  motors.motor0DutyPermille = dutyPermille(PwmA::duty(), Motor1InA::read(), Motor1InB::read());
+  motors.motor1DutyPermille = dutyPermille(PwmB::duty(), Motor2InA::read(), Motor2InB::read());
+  motors.motor2DutyPermille = dutyPermille(PwmC::duty(), Motor3InA::read(), Motor3InB::read());
+  if (protocol::encode(motors, frame) == protocol::Error::None) {
+    sendFrame(frame);
+  }
+  protocol::PumpCommand pump;
+  const bool isPumping = PumpEnable::read() && (TCCR5B & (_BV(CS12) | _BV(CS11) | _BV(CS10))) != 0;
+  pump.enabled = isPumping ? 1 : 0;
+  pump.frequencyHz = isPumping ? static_cast<uint16_t>(250000UL / (ICR5 + 1UL) / 4UL) : 0;
+  pump.amplitudeVpp = 0;
+  if (isPumping) {
+    const float millivolts = static_cast<float>(OCR3A) * 5000.0f / 1023.0f;
+    const float vpp = 80.0f + (millivolts - 350.0f) * 170.0f / 950.0f;
+    pump.amplitudeVpp = static_cast<uint8_t>(vpp < 0.0f ? 0.0f : (vpp > 250.0f ? 250.0f : vpp));
+  }
+  if (protocol::encode(pump, frame) == protocol::Error::None) {
+    sendFrame(frame);
+  }
+  if (++link.ticksSinceStatus >= kStatusPeriodTicks) {
+    link.ticksSinceStatus = 0;
+    protocol::FirmwareStatus status;
+    status.phase = 0;
+    status.rna = 0;
+    status.flags = 0;
+    status.cpuLoadPercent = 0;
+    status.lastAssertId = kernel::lastAssertId();
+    const uint32_t errors = static_cast<uint32_t>(link.receiver.errors().total()) +
+                            link.parser.badLines() + link.pendingDropped;
+    status.protocolErrors = static_cast<uint16_t>(errors > 0xFFFFU ? 0xFFFFU : errors);
+    if (protocol::encode(status, frame) == protocol::Error::None) {
+      sendFrame(frame);
+    }
+  }
+  protocol::TickAck ack;
+  ack.simTimeMs = link.stepStartMs;
+  ack.protocolVersion = protocol::kProtocolVersion;
+  ack.framesSent = link.framesThisStep;
+  if (protocol::encode(ack, frame) == protocol::Error::None) {
+    sendFrame(frame);
+  }
+}
+
+}  // namespace
+
+bool Imu::takeSample(drivers::mpu6050::ImuSample& sample) {
+  const uint8_t state = SREG;
+  cli();
+  const bool isFresh = link.hasImu;
+  sample = link.imu;
+  SREG = state;
+  return isFresh;
+}
+
+drivers::mpu6050::Health Imu::health() const {
+  return link.hasImu ? drivers::mpu6050::Health::Ok : drivers::mpu6050::Health::Starting;
+}
+
+template <uint8_t Wheel>
+int32_t Encoder<Wheel>::count() {
+  const uint8_t state = SREG;
+  cli();
+  const int32_t value = link.encoderCount[Wheel];
+  SREG = state;
+  return value;
+}
+template struct Encoder<0>;
+template struct Encoder<1>;
+template struct Encoder<2>;
+
+uint16_t Adc::result(uint8_t index) {
+  const uint8_t state = SREG;
+  cli();
+  const uint16_t value = index < 6 ? link.adc[index] : 0;
+  SREG = state;
+  return value;
+}
+
+bool takeControlCommand(ControlCommandFrame& command) {
+  const uint8_t state = SREG;
+  cli();
+  const bool isTaken = link.commands.pop(command);
+  SREG = state;
+  return isTaken;
+}
+
+void initialize(int, char**) {
+  StatusLed::setOutput();
+  Motors::initialize();
+  PumpEnable::reset();
+  PumpEnable::setOutput();
+  RadioCs::set();
+  RadioCs::setOutput();
+  RadioReset::set();
+  RadioReset::setOutput();
+  MotorTimer::initialize();
+  PumpAmplitudeTimer::initialize();
+  PumpDac::initialize();
+  RadioSpi::initialize();
+
+  // UART0 at 1 Mbaud, 8N1, receive and transmit interrupts.
+  UBRR0H = 0;
+  UBRR0L = static_cast<uint8_t>(F_CPU / 8UL / kLinkBaud - 1UL);
+  UCSR0A = _BV(U2X0);
+  UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);
+  UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
+
+  // The lock-step gate: Timer0's compare B, one count before the kernel's tick compare, ends
+  // each tick; Timer2 feeds the watchdog until the rig's first TimeSync.
+  OCR0B = kTickCompare - 1;
+  TIMSK0 |= _BV(OCIE0B);
+  TCCR2A = 0;
+  TCCR2B = _BV(CS22) | _BV(CS21) | _BV(CS20);  // clk/1024: overflow every 16.4 ms
+  TIMSK2 = _BV(TOIE2);
+  sei();
+}
+
+void enableRadioInterrupt() {
+  RadioIrq::setInput();
+  avr::ExternalInterrupt<2>::enable(avr::Sense::FallingEdge);
+}
+
+uint8_t consoleWrite(const char*, uint8_t length) {
+  link.consoleDropped = static_cast<uint16_t>(link.consoleDropped + length);
+  return length;
+}
+
+}  // namespace board
+
+ISR(USART0_RX_vect) {
+  const uint8_t status = UCSR0A;
+  const uint8_t byte = UDR0;
+  if ((status & (_BV(FE0) | _BV(DOR0))) != 0) {
+    ++pnHilUartErrors;
+    board::link.parser.feed(0x00);  // a lost or broken byte spoils its line: counted there
+  }
+  const hil::protocol::slcan::LineKind kind = board::link.parser.feed(byte);
+  if (kind != hil::protocol::slcan::LineKind::None) {
+    board::onLine(kind);
+    pnHilLastLineError = static_cast<uint8_t>(board::link.parser.lastError());
+    pnHilBadLines = board::link.parser.badLines();
+  }
+}
+
+ISR(USART0_UDRE_vect) {
+  uint8_t byte;
+  if (board::txRing.pop(byte)) {
+    UDR0 = byte;
+  } else {
+    UCSR0B &= static_cast<uint8_t>(~_BV(UDRIE0));
+  }
+}
+
+// One count before each kernel tick compare: the end of a tick of the step. The last one stops
+// the kernel's clocks until the next TimeSync and sends the step's frames.
+ISR(TIMER0_COMPB_vect) {
+  if (board::link.ticksLeft > 1) {
+    --board::link.ticksLeft;
+    return;
+  }
+  TCCR0B = 0;
+  TCCR1B = 0;
+  if (board::link.ticksLeft == 1) {
+    board::link.ticksLeft = 0;
+    board::endStep();
+  } else if (board::link.hasPendingSync) {  // the kernel's first tick: the rig is there already
+    board::link.hasPendingSync = false;
+    board::startStep(board::link.pendingSync);
+  }
+}
+
+ISR(TIMER2_OVF_vect) {
+  // The lock-step wait is not the firmware's fault: feed the watchdog while the rig is there
+  // (or has not come yet), not once it has gone for kLinkLossOverflows.
+  uint8_t overflows = board::link.overflowsSinceSync;
+  if (!board::link.hasStarted || overflows < board::kLinkLossOverflows) {
+    wdt_reset();
+  }
+  if (overflows < 255) {
+    board::link.overflowsSinceSync = static_cast<uint8_t>(overflows + 1);
+  }
+}
