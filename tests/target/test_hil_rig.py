@@ -252,3 +252,27 @@ def test_bench_target_runs_the_regression(request, tmp_path: Path, index: int) -
     done, report = run_hil(tmp_path, "--target", target, timeout=600)
     assert done.returncode == 0, done.stderr
     assert report["result"] == "pass"
+
+
+def test_several_scenarios_and_plots(tmp_path: Path) -> None:
+    straight = ROOT / "hil" / "scenarios" / "straight.yaml"
+    report = tmp_path / "runs.json"
+    done = subprocess.run([str(HIL), "run", str(TABLE3_1), str(straight), "--target", "native",
+                           "--seconds", "0.5", "--json", str(report), "--plots",
+                           str(tmp_path / "plots")], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    runs = json.loads(report.read_text())
+    assert runs["result"] == "pass" and len(runs["runs"]) == 2
+    assert [r["scenario_file"] for r in runs["runs"]] == [str(TABLE3_1), str(straight)]
+    for run in runs["runs"]:
+        name = run["scenario"]
+        assert (tmp_path / "plots" / f"{name}.png").stat().st_size > 10000
+        rows = (tmp_path / "plots" / name / "trajectory.csv").read_text().splitlines()
+        assert rows[0] == "time_s,route_distance_m,speed_mps,psi_deg,phi_deg"
+        assert len(rows) == 1 + 50  # every 10 ms of 0.5 s
+    # A bad scenario file is refused with the loader's message and status 2.
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: [unclosed\n")
+    done = subprocess.run([str(HIL), "run", str(bad), "--target", "native"], capture_output=True,
+                          text=True, timeout=60)
+    assert done.returncode == 2 and "bad.yaml" in done.stderr, done.stderr
