@@ -312,7 +312,7 @@ class SimavrTarget(ProcessTarget):
         for path, preset in ((SIMAVR_RUNNER, "host"), (SIMAVR_IMAGE, "robot_mega2560_hil")):
             if not path.exists():
                 raise RigError(f"target simavr: {path} is missing: scripts/build {preset}")
-        self.argv = [str(SIMAVR_RUNNER), str(SIMAVR_IMAGE), "--pty", "--seconds",
+        self.argv = [str(SIMAVR_RUNNER), str(SIMAVR_IMAGE), "--link-pty", "--seconds",
                      str(SIMAVR_LIMIT_S)]
         if self.profile_from_s is not None:
             self.argv += ["--profile-from", str(self.profile_from_s)]

@@ -3,7 +3,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Its own program because libsimavr is GPLv3; nothing else in pipenav links it.
-// Usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps] [--pty]
+// Usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps] [--pty|--link-pty]
 //                       [--uart-in TEXT] [--uart-in-file FILE] [--adc CHANNEL=MILLIVOLTS]...
 //                       [--uart-in-at S] [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S]
 //                       [--profile-from S]
@@ -21,8 +21,10 @@
 #include <fcntl.h>
 #include <gelf.h>
 #include <libelf.h>
+#include <termios.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdarg>
@@ -113,8 +115,19 @@ avr_t* simulated = nullptr;
 bool stampLines = false;
 bool isLineStart = true;
 
+// --link-pty: UART0 bridged to a pseudo-terminal by this thread alone (uart_pty's thread hands
+// bytes over only on the UART's XON events, which a firmware waiting for the rig with its
+// timers stopped never causes). Output is queued here and written, input read and fed into the
+// UART's FIFO as it has room, every kLinkPollCycles of simulated time.
+int linkPtyFd = -1;
+std::string linkPtyOut;
+
 void onUartByte(avr_irq_t*, uint32_t value, void*) {
   const int byte = static_cast<int>(value & 0xFF);
+  if (linkPtyFd >= 0) {
+    linkPtyOut.push_back(static_cast<char>(byte));
+    return;
+  }
   if (stampLines && isLineStart && byte != '\n') {
     std::fprintf(uartOut, "[%10.6f] ", static_cast<double>(simulated->cycle) / 16e6);
     isLineStart = false;
@@ -271,6 +284,7 @@ int main(int argc, char** argv) {
   double seconds = 1.0;
   const char* uartPath = nullptr;
   bool usePty = false;
+  bool useLinkPty = false;
   std::vector<std::string> reads;
   std::string uartInput;
   const char* uartInputPath = nullptr;
@@ -291,6 +305,8 @@ int main(int argc, char** argv) {
       uartPath = argv[++i];
     } else if (arg == "--timestamps") {
       stampLines = true;
+    } else if (arg == "--link-pty") {
+      useLinkPty = true;
     } else if (arg == "--pty") {
       usePty = true;
     } else if (arg == "--uart-in" && i + 1 < argc) {
@@ -411,6 +427,24 @@ int main(int argc, char** argv) {
     encoders.attach(avr, pins, encoderEdgesPerSecond);
   }
 
+  int linkPtySlaveFd = -1;
+  if (useLinkPty) {
+    linkPtyFd = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
+    const char* name = linkPtyFd >= 0 && grantpt(linkPtyFd) == 0 && unlockpt(linkPtyFd) == 0
+                           ? ptsname(linkPtyFd)
+                           : nullptr;
+    linkPtySlaveFd = name != nullptr ? open(name, O_RDWR | O_NOCTTY) : -1;
+    if (linkPtySlaveFd < 0) {
+      std::fprintf(stderr, "pipenav-simavr: cannot make a pseudo-terminal\n");
+      return 2;
+    }
+    termios t;
+    if (tcgetattr(linkPtySlaveFd, &t) == 0) {
+      cfmakeraw(&t);
+      tcsetattr(linkPtySlaveFd, TCSANOW, &t);
+    }
+    std::fprintf(stderr, "uart0-pty %s\n", name);
+  }
   static uart_pty_t pty;
   if (usePty) {
     // uart_pty_stop ends its thread with SIGINT, which would otherwise end this process.
@@ -437,7 +471,48 @@ int main(int argc, char** argv) {
   const bool isProfiling = profileFromS >= 0.0;
   CycleProfile profile;
   profile.startCycle = static_cast<uint64_t>(profileFromS * 16e6);
+  constexpr uint64_t kLinkPollCycles = 1600;  // 100 us
+  uint64_t nextLinkPoll = 0;
+  std::string linkPtyIn;
+  std::size_t linkPtyInSent = 0;
+  const auto linkWallStart = std::chrono::steady_clock::now();
   while (avr->cycle < limit) {
+    if (linkPtyFd >= 0 && avr->cycle >= nextLinkPoll) {
+      nextLinkPoll = avr->cycle + kLinkPollCycles;
+      if (!linkPtyOut.empty()) {
+        const ssize_t n = write(linkPtyFd, linkPtyOut.data(), linkPtyOut.size());
+        if (n > 0) {
+          linkPtyOut.erase(0, static_cast<std::size_t>(n));
+        }
+      }
+      if (linkPtyInSent == linkPtyIn.size()) {
+        char buffer[512];
+        const ssize_t n = read(linkPtyFd, buffer, sizeof buffer);
+        linkPtyIn.assign(buffer, n > 0 ? static_cast<std::size_t>(n) : 0U);
+        linkPtyInSent = 0;
+      }
+    }
+    // Sleep no faster than the wall clock: a firmware waiting for the rig (lock-step) sleeps
+    // from timer to timer, which simavr skips in no time, so a slow answer from the rig would
+    // look like seconds of silence to the firmware's link watchdog. Its running time is not
+    // paced (the simulation runs as fast as it can).
+    if (linkPtyFd >= 0 && avr->state == cpu_Sleeping) {
+      const double wallS =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - linkWallStart).count();
+      if (static_cast<double>(sleptCycles) / 16e6 > wallS) {
+        usleep(100);
+        nextLinkPoll = 0;  // and look at the pty again right away
+        continue;
+      }
+    }
+    // Only once the firmware has enabled its receiver (UCSR0B.RXEN0): simavr drops bytes that
+    // arrive before, and the rig may write as soon as the pty exists.
+    constexpr uint16_t kUcsr0b = 0xC1;
+    constexpr uint8_t kRxen0 = 1U << 4;
+    while (linkPtyInSent < linkPtyIn.size() && uart0 != nullptr && !isInputFifoFull(*uart0) &&
+           (avr->data[kUcsr0b] & kRxen0) != 0) {
+      avr_raise_irq(uartInputIrq, static_cast<uint8_t>(linkPtyIn[linkPtyInSent++]));
+    }
     while (uartInputSent < uartInput.size() && avr->cycle >= uartInputCycle &&
            !isInputFifoFull(*uart0)) {
       avr_raise_irq(uartInputIrq, static_cast<uint8_t>(uartInput[uartInputSent++]));

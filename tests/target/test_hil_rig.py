@@ -276,3 +276,28 @@ def test_several_scenarios_and_plots(tmp_path: Path) -> None:
     done = subprocess.run([str(HIL), "run", str(bad), "--target", "native"], capture_output=True,
                           text=True, timeout=60)
     assert done.returncode == 2 and "bad.yaml" in done.stderr, done.stderr
+
+
+SIMAVR_IMAGE = BUILD / "robot_mega2560_hil" / "pipenav-robot-hil.elf"
+
+
+@pytest.mark.xfail(strict=True, reason="the AVR HIL image's control runs away in simavr "
+                   "(1.67 m/s for a 0.1 m/s set-point after 2 s): its time base under the "
+                   "lock-step gate is not right yet (docs/hil-rig.md, Status)")
+def test_simavr_follows_the_sil(tmp_path: Path) -> None:
+    if not SIMAVR_IMAGE.exists():
+        pytest.skip(f"{SIMAVR_IMAGE} is missing: cmake --preset robot_mega2560_hil && "
+                    "cmake --build --preset robot_mega2560_hil")
+    sil_json = tmp_path / "sil.json"
+    subprocess.run([str(SIL), str(TABLE3_1), "--seconds", "2", "--json", str(sil_json),
+                    "--console", os.devnull], check=True, capture_output=True, timeout=60)
+    sil = json.loads(sil_json.read_text())["ground_truth"]
+    done, report = run_hil(tmp_path, "--target", "simavr", "--seconds", "2", timeout=180)
+    assert done.returncode == 0, done.stderr
+    assert report["link"]["tick_acks"] == 2000
+    truth = report["ground_truth"]
+    # The AVR's float and the link-fed IMU (no fake-chip quantisation or noise) differ from
+    # the native build's: allowed 0.02 m/s, 5 cm and 2 deg after 2 s.
+    assert abs(truth["speed_mps"] - sil["speed_mps"]) <= 0.02, (truth, sil)
+    assert abs(truth["route_distance_m"] - sil["route_distance_m"]) <= 0.05, (truth, sil)
+    assert abs(truth["phi_deg"] - sil["phi_deg"]) <= 2.0, (truth, sil)
