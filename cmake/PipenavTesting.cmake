@@ -29,7 +29,8 @@ function(pipenav_add_avr_compile_test name)
   string(JSON mcu GET "${board_facts}" mcu)
   string(JSON f_cpu GET "${board_facts}" f_cpu_hz)
   set(flags -mmcu=${mcu} ${PIPENAV_AVR_COMPILE_TEST_OPTIONS} -DF_CPU=${f_cpu}UL
-      -DPIPENAV_FW_VERSION="test" -I${CMAKE_SOURCE_DIR})
+      -DPIPENAV_FW_VERSION="test" -I${CMAKE_SOURCE_DIR}
+      -I${CMAKE_SOURCE_DIR}/drivers/link/include)
   set(paths "")
   foreach(source IN LISTS T_SOURCES)
     list(APPEND paths ${CMAKE_SOURCE_DIR}/${source})

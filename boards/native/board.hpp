@@ -15,8 +15,8 @@
 #include "drivers/motor/dc_motor.hpp"
 #include "drivers/mpu6050/mpu6050.hpp"
 #include "drivers/pump/micro_pump.hpp"
-#include "hil/protocol/frames.hpp"
 #include "link.hpp"
+#include "link/frames.hpp"
 
 namespace board {
 
@@ -74,7 +74,19 @@ inline uint8_t encoderStorms(uint8_t) { return 0; }
 using Motor1 = drivers::DcMotor<host::FakePwmChannel<1, 799>, host::FakePin<21>, host::FakePin<22>>;
 using Motor2 = drivers::DcMotor<host::FakePwmChannel<2, 799>, host::FakePin<23>, host::FakePin<24>>;
 using Motor3 = drivers::DcMotor<host::FakePwmChannel<3, 799>, host::FakePin<25>, host::FakePin<26>>;
-using Motors = drivers::MotorEnable<host::FakePin<27>>;
+/// The bridges' enable line, gated by the link: while the rig link is lost (link_transport.hpp)
+/// arm() is refused, as a hardware interlock on the enable line would.
+struct Motors {
+  using Line = drivers::MotorEnable<host::FakePin<27>>;
+  static void initialize() { Line::initialize(); }
+  static void arm() {
+    if (!link::isMotorInterlocked()) {
+      Line::arm();
+    }
+  }
+  static void failsafe() { Line::failsafe(); }
+  static bool isArmed() { return Line::isArmed(); }
+};
 
 using Adc = host::FakeScanningAdc<6, 4>;
 constexpr uint8_t kBatteryAdcIndex = 5;
@@ -85,7 +97,7 @@ using Pump = drivers::MicroPump<host::FakeClockOutput<1>, host::FakePin<31>, hos
 /// here), run before the board's own device work; set it before main() runs the firmware.
 void setRigClock(void (*clock)());
 
-/// Motion commands come from the rig over the link (hil/protocol ControlCommand).
+/// Motion commands come from the rig over the link (drivers/link ControlCommand).
 using ControlCommandFrame = hil::protocol::ControlCommand;
 /// True, filling `command`, once per new command from the rig.
 inline bool takeControlCommand(ControlCommandFrame& command) {
@@ -94,7 +106,10 @@ inline bool takeControlCommand(ControlCommandFrame& command) {
 
 /// Parses the command line and prepares the virtual clock:
 ///   --seconds S   stop after S simulated seconds (default 10; 0 = run until killed)
-/// Prints usage and exits with status 2 on anything else.
+///   --link SPEC   the rig link over a transport (link_transport.hpp): slcan:pty (a new
+///                 pseudo-terminal, its path printed), slcan:DEVICE or socketcan:IFACE; the
+///                 firmware then runs in lock-step with the rig's TimeSync frames
+/// Prints usage and exits with status 2 on anything else, 4 when the link cannot be opened.
 void initialize(int argc, char** argv);
 
 /// Console byte sink: writes to stdout (always takes everything).
