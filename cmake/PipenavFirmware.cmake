@@ -26,7 +26,12 @@ set(PIPENAV_AVR_COMPILE_TEST_OPTIONS -std=c++14 -Os -fno-exceptions -fno-rtti
 
 # The board's facts (boards/<board>/board.json): part and clock for the AVR images, read once.
 if(PIPENAV_AVR)
-  set(board_json ${CMAKE_SOURCE_DIR}/boards/${PIPENAV_TARGET}_mega2560/board.json)
+  # The HIL variant of the robot runs on the robot's Arduino Mega 2560: the same part and clock.
+  set(board_name ${PIPENAV_TARGET})
+  if(PIPENAV_TARGET STREQUAL "robot_hil")
+    set(board_name robot)
+  endif()
+  set(board_json ${CMAKE_SOURCE_DIR}/boards/${board_name}_mega2560/board.json)
   file(READ ${board_json} board_facts)
   string(JSON PIPENAV_MCU GET "${board_facts}" mcu)
   string(JSON PIPENAV_F_CPU GET "${board_facts}" f_cpu_hz)

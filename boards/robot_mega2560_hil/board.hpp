@@ -69,6 +69,11 @@ using Encoder1 = Encoder<0>;
 using Encoder2 = Encoder<1>;
 using Encoder3 = Encoder<2>;
 constexpr float kEncoderCountsPerWheelRev = 64.0f * 19.0f;
+/// The link-fed encoders have no edge interrupts, so no storm to guard against (the robot
+/// board's encoder guards: boards/robot_mega2560/board.hpp); the same four sources are reported.
+constexpr uint8_t kEncoderEdgeSources = 4;
+inline bool serviceEncoderGuards() { return false; }
+inline uint8_t encoderStorms(uint8_t) { return 0; }
 
 // ---- Motors and pump: the real outputs, reported to the rig as frames -----------------------
 using Motor1InA = avr::Pin<avr::PortA, 0>;
