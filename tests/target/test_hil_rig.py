@@ -174,8 +174,9 @@ def test_the_firmware_answers_bad_slcan_lines_with_bel() -> None:
 
 
 def test_a_cut_link_cuts_the_motors_within_the_watchdog(tmp_path: Path) -> None:
-    done, report = run_hil(tmp_path, "--target", "native", "--seconds", "3",
-                           "--faults", "cut_at_ms=1500")
+    # Cut at 3.5 s: the robot drives from the end of the gyro calibration (at most 3 s).
+    done, report = run_hil(tmp_path, "--target", "native", "--seconds", "5",
+                           "--faults", "cut_at_ms=3500")
     assert done.returncode == 1, done.stderr
     cut = report["link"]["after_cut"]
     assert report["stop_reason"] == "link cut"
@@ -184,16 +185,16 @@ def test_a_cut_link_cuts_the_motors_within_the_watchdog(tmp_path: Path) -> None:
     assert cut["last_duties_permille"] == [0, 0, 0]
     # kLinkLossMs = 50 of the firmware's simulated time after the last TimeSync.
     assert cut["motors_off_after_ms"] is not None and 0 < cut["motors_off_after_ms"] <= 50, cut
-    assert any("cut at 1500 ms" in f for f in report["failures"])
+    assert any("cut at 3500 ms" in f for f in report["failures"])
 
 
 def test_dropped_delayed_and_duplicated_frames_leave_the_run_going(tmp_path: Path) -> None:
-    done, report = run_hil(tmp_path, "--target", "native", "--seconds", "3", "--faults",
+    done, report = run_hil(tmp_path, "--target", "native", "--seconds", "4", "--faults",
                            "drop=0.02,delay=0.02,duplicate=0.02,include_time_sync=0,seed=5")
     assert done.returncode == 0, done.stderr
     faults = report["link"]["faults"]
     assert min(faults["dropped"], faults["delayed"], faults["duplicated"]) > 100, faults
-    assert report["link"]["tick_acks"] == 3000
+    assert report["link"]["tick_acks"] == 4000
     assert report["link"]["firmware_protocol_errors"] == 0  # lost sensor frames are no errors
     assert report["ground_truth"]["speed_mps"] > 0.05
 
@@ -289,15 +290,18 @@ def test_simavr_follows_the_sil(tmp_path: Path) -> None:
         pytest.skip(f"{SIMAVR_IMAGE} is missing: cmake --preset robot_mega2560_hil && "
                     "cmake --build --preset robot_mega2560_hil")
     sil_json = tmp_path / "sil.json"
-    subprocess.run([str(SIL), str(TABLE3_1), "--seconds", "2", "--json", str(sil_json),
+    # 5 s: the first move waits for the gyro calibration (up to 3 s: docs/control.md, "Gyro
+    # bias"), and the comparison means something only once the robot drives.
+    subprocess.run([str(SIL), str(TABLE3_1), "--seconds", "5", "--json", str(sil_json),
                     "--console", os.devnull], check=True, capture_output=True, timeout=60)
     sil = json.loads(sil_json.read_text())["ground_truth"]
-    done, report = run_hil(tmp_path, "--target", "simavr", "--seconds", "2", timeout=180)
+    assert sil["speed_mps"] > 0.05, sil
+    done, report = run_hil(tmp_path, "--target", "simavr", "--seconds", "5", timeout=300)
     assert done.returncode == 0, done.stderr
-    assert report["link"]["tick_acks"] == 2000
+    assert report["link"]["tick_acks"] == 5000
     truth = report["ground_truth"]
     # The AVR's float and the link-fed IMU (no fake-chip quantisation or noise) differ from
-    # the native build's: allowed 0.02 m/s, 5 cm and 2 deg after 2 s.
+    # the native build's: allowed 0.02 m/s, 5 cm and 2 deg after 5 s.
     assert abs(truth["speed_mps"] - sil["speed_mps"]) <= 0.02, (truth, sil)
     assert abs(truth["route_distance_m"] - sil["route_distance_m"]) <= 0.05, (truth, sil)
     assert abs(truth["phi_deg"] - sil["phi_deg"]) <= 2.0, (truth, sil)
