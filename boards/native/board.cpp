@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "board.hpp"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -68,6 +70,11 @@ void runDevices() {
   }
 }
 
+/// --seconds range other than 0 (no limit): a tick (a shorter limit would round to 0 cycles,
+/// which means no limit) to a simulated day.
+constexpr double kMinSeconds = 0.001;
+constexpr double kMaxSeconds = 86400.0;
+
 [[noreturn]] void usage(const char* program, const char* problem) {
   std::fprintf(stderr, "%s: %s\nusage: %s [--seconds S]\n", program, problem, program);
   std::exit(2);
@@ -101,10 +108,17 @@ void initialize(int argc, char** argv) {
   double seconds = 10.0;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) {
+      const char* text = argv[++i];
       char* end = nullptr;
-      seconds = std::strtod(argv[++i], &end);
-      if (end == argv[i] || *end != '\0' || seconds < 0.0) {
-        usage(argv[0], "--seconds needs a number >= 0");
+      errno = 0;
+      seconds = std::strtod(text, &end);
+      // Finite and at most a simulated day (0 = until stopped): "nan", "inf" or "1e30" would
+      // run forever or overflow the cycle count.
+      if (end == text || *end != '\0' ||
+          std::strspn(text, "0123456789+-.eE") != std::strlen(text) || errno == ERANGE ||
+          !std::isfinite(seconds) || (seconds != 0.0 && seconds < kMinSeconds) || seconds < 0.0 ||
+          seconds > kMaxSeconds) {
+        usage(argv[0], "--seconds needs 0 (no limit) or a number of seconds in [0.001, 86400]");
       }
     } else {
       usage(argv[0], "unknown argument");

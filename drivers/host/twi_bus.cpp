@@ -21,24 +21,37 @@ bool TwiBus::start(uint8_t address, const uint8_t* tx, uint8_t txLength, uint8_t
   if (status_ == drivers::TwiStatus::Busy || (txLength == 0U && rxLength == 0U)) {
     return false;
   }
-  TwiTransaction transaction;
-  transaction.address = static_cast<uint8_t>(address & 0x7FU);
-  transaction.requestedReadLength = rxLength;
-  transaction.result = drivers::TwiStatus::Busy;
-  log_.push_back(transaction);
+  current_ = TwiTransaction{};
+  current_.address = static_cast<uint8_t>(address & 0x7FU);
+  current_.requestedReadLength = rxLength;
+  current_.result = drivers::TwiStatus::Busy;
   status_ = drivers::TwiStatus::Busy;
   startCycles_ = kernel::port::cycles();
   timeoutCycles_ = drivers::twiTimeoutCycles(txLength, rxLength, sclHz_);
   if (isStalled_) {
     pendingResult_ = drivers::TwiStatus::Busy;  // never finishes: poll() times it out
-    return true;
+  } else {
+    play(tx, txLength, rx, rxLength);
   }
-  play(tx, txLength, rx, rxLength);
+  ++transactionCount_;
+  if (logLimit_ > 0U) {
+    log_.push_back(current_);
+    while (log_.size() > logLimit_) {
+      log_.pop_front();
+    }
+  }
   return true;
 }
 
+void TwiBus::setLogLimit(std::size_t limit) {
+  logLimit_ = limit;
+  while (log_.size() > logLimit_) {
+    log_.pop_front();
+  }
+}
+
 void TwiBus::play(const uint8_t* tx, uint8_t txLength, uint8_t* rx, uint8_t rxLength) {
-  TwiTransaction& transaction = log_.back();
+  TwiTransaction& transaction = current_;
   // Bits that went over the wire before the transaction ended, for its duration.
   uint16_t bits = 2U;
   auto finish = [&](drivers::TwiStatus result) {
@@ -110,8 +123,9 @@ drivers::TwiStatus TwiBus::poll() {
   if (result != drivers::TwiStatus::Busy) {
     count(result);
     status_ = result;
+    current_.result = result;
     if (!log_.empty()) {
-      log_.back().result = result;
+      log_.back().result = result;  // the back is the transaction that just ended
     }
   }
   return status_;

@@ -11,6 +11,7 @@
 
 #include <stdint.h>
 
+#include <deque>
 #include <map>
 #include <vector>
 
@@ -68,9 +69,19 @@ class TwiBus {
 
   // --- inspection ---
   uint32_t sclHz() const { return sclHz_; }
-  /// Every transaction started since construction or clearLog(), oldest first.
-  const std::vector<TwiTransaction>& log() const { return log_; }
+  /// The latest transactions started since construction or clearLog(), oldest first: at most
+  /// logLimit() of them, so that a long native or SIL run stays in flat memory (a log of every
+  /// transaction grew by about 25 KB per simulated second).
+  const std::deque<TwiTransaction>& log() const { return log_; }
   void clearLog() { log_.clear(); }
+  /// Keeps at most `limit` transactions in log() (0: none), dropping the oldest.
+  void setLogLimit(std::size_t limit);
+  std::size_t logLimit() const { return logLimit_; }
+  /// Transactions started since construction (whatever the log kept).
+  uint64_t transactionCount() const { return transactionCount_; }
+
+  /// log()'s default bound: more than any unit test's transactions, a few hundred KB at most.
+  static constexpr std::size_t kDefaultLogLimit = 1024;
 
  private:
   void play(const uint8_t* tx, uint8_t txLength, uint8_t* rx, uint8_t rxLength);
@@ -78,7 +89,10 @@ class TwiBus {
 
   uint32_t sclHz_;
   std::map<uint8_t, TwiDevice*> devices_;
-  std::vector<TwiTransaction> log_;
+  std::deque<TwiTransaction> log_;
+  std::size_t logLimit_ = kDefaultLogLimit;
+  uint64_t transactionCount_ = 0;
+  TwiTransaction current_ = {};  ///< the transaction on the wire (copied into the log)
   drivers::TwiStatus status_ = drivers::TwiStatus::Idle;
   drivers::TwiStatus pendingResult_ = drivers::TwiStatus::Idle;
   drivers::TwiErrors errors_ = {0, 0, 0, 0, 0, 0, 0};

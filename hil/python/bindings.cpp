@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -399,12 +400,37 @@ void checkWheel(int wheel) {
   }
 }
 
+// A duty from Python: any finite number (the world clamps it to -1..1); NaN would poison the
+// motor model for the rest of the run.
+double checkedDuty(double duty, const std::string& what) {
+  if (!std::isfinite(duty)) {
+    throw py::value_error(what + " must be a finite number, not " + std::to_string(duty));
+  }
+  return duty;
+}
+
+// The seed argument: None, or an int in 0..2^63-1 (the scenario file's range).
+std::optional<uint64_t> checkedSeed(const py::object& seed) {
+  if (seed.is_none()) {
+    return std::nullopt;
+  }
+  if (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed)) {
+    throw py::type_error("seed must be an int or None, not " + py::repr(seed).cast<std::string>());
+  }
+  const py::int_ value = seed.cast<py::int_>();
+  if (value < py::int_(0) || value > py::int_(0x7FFFFFFFFFFFFFFFLL)) {
+    throw py::value_error("seed must be in 0..2**63-1, not " + py::repr(seed).cast<std::string>());
+  }
+  return value.cast<uint64_t>();
+}
+
 void bindWorld(py::module_& m) {
   using sim::World;
   py::class_<World>(m, "World",
                     "The world: a robot in a pipe network with relay nodes, stepped at 1 kHz. "
                     "Deterministic: same scenario, seed and calls give identical results.")
-      .def(py::init([](const sim::Scenario& scenario, std::optional<uint64_t> seed) {
+      .def(py::init([](const sim::Scenario& scenario, const py::object& seedArgument) {
+             const std::optional<uint64_t> seed = checkedSeed(seedArgument);
              return seed ? std::make_unique<World>(scenario, *seed)
                          : std::make_unique<World>(scenario);
            }),
@@ -424,7 +450,7 @@ void bindWorld(py::module_& m) {
           "set_motor_duty",
           [](World& w, int wheel, double duty) {
             checkWheel(wheel);
-            w.setMotorDuty(wheel, duty);
+            w.setMotorDuty(wheel, checkedDuty(duty, "duty"));
           },
           "wheel"_a, "duty"_a, "H-bridge duty of motor `wheel` (0..2), -1..1 (clamped).")
       .def(
@@ -434,7 +460,9 @@ void bindWorld(py::module_& m) {
               throw py::value_error("set_motor_duties takes " + std::to_string(sim::kWheels) +
                                     " duties, not " + std::to_string(duties.size()));
             }
-            w.setMotorDuties({duties[0], duties[1], duties[2]});
+            w.setMotorDuties({checkedDuty(duties[0], "duties[0]"),
+                              checkedDuty(duties[1], "duties[1]"),
+                              checkedDuty(duties[2], "duties[2]")});
           },
           "duties"_a, "H-bridge duties of the three motors, each -1..1 (clamped).")
       .def("set_pump", &World::setPump, "on"_a, "Runs or stops the micro-pump.")

@@ -8,6 +8,7 @@
 // Exit status: 0 the run passed; 1 it failed (the report says why); 2 bad arguments or a bad
 // scenario file (the message names the file, line and field).
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -43,6 +44,11 @@ namespace protocol = hil::protocol;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kDefaultSeconds = 10.0;
+/// --seconds range: one firmware tick to a simulated day (the limit is counted in ms).
+constexpr double kMinSeconds = 0.001;
+constexpr double kMaxSeconds = 86400.0;
+/// --seed range: the scenario file's (hil/sim/scenario.cpp).
+constexpr uint64_t kMaxSeed = 0x7FFFFFFFFFFFFFFFULL;
 constexpr uint32_t kCsvPeriodMs = 10;
 
 struct Options {
@@ -61,6 +67,35 @@ struct Options {
   std::exit(2);
 }
 
+// The whole of `text` as a finite decimal number, or nothing ("inf", "nan", "1e999", "2x",
+// " 3", "0x10").
+std::optional<double> finiteNumber(const char* text) {
+  if (*text == '\0' || std::strspn(text, "0123456789+-.eE") != std::strlen(text)) {
+    return std::nullopt;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+// The whole of `text` as decimal digits (no sign, no spaces) up to `max`, or nothing.
+std::optional<uint64_t> wholeNumber(const char* text, uint64_t max) {
+  if (*text < '0' || *text > '9') {
+    return std::nullopt;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long value = std::strtoull(text, &end, 10);
+  if (*end != '\0' || errno == ERANGE || value > max) {
+    return std::nullopt;
+  }
+  return value;
+}
+
 Options parseOptions(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
@@ -73,17 +108,16 @@ Options parseOptions(int argc, char** argv) {
     } else if (arg == "--console" && hasValue) {
       options.consolePath = argv[++i];
     } else if (arg == "--seed" && hasValue) {
-      char* end = nullptr;
-      const unsigned long long seed = std::strtoull(argv[++i], &end, 10);
-      if (*end != '\0') {
-        usage("--seed needs a whole number");
+      options.seed = wholeNumber(argv[++i], kMaxSeed);
+      if (!options.seed) {
+        usage("--seed needs a whole number 0.." + std::to_string(kMaxSeed) + ", not '" + argv[i] +
+              "'");
       }
-      options.seed = seed;
     } else if (arg == "--seconds" && hasValue) {
-      char* end = nullptr;
-      options.seconds = std::strtod(argv[++i], &end);
-      if (*end != '\0' || !(*options.seconds > 0.0)) {
-        usage("--seconds needs a number > 0");
+      options.seconds = finiteNumber(argv[++i]);
+      if (!options.seconds || *options.seconds < kMinSeconds || *options.seconds > kMaxSeconds) {
+        usage("--seconds needs a number of seconds in [0.001, 86400], not '" +
+              std::string(argv[i]) + "'");
       }
     } else if (!arg.empty() && arg[0] != '-' && options.scenarioPath.empty()) {
       options.scenarioPath = arg;
@@ -209,18 +243,61 @@ void lockStep() {
   }
 }
 
+// Length of the valid UTF-8 sequence at text[i], or 0 (overlong forms, surrogates, > U+10FFFF).
+std::size_t utf8Length(const std::string& text, std::size_t i) {
+  const auto at = [&](std::size_t k) {
+    return k < text.size() ? static_cast<unsigned char>(text[k]) : 0U;
+  };
+  const unsigned lead = at(i);
+  std::size_t length = 0;
+  unsigned low = 0x80U;
+  unsigned high = 0xBFU;
+  if (lead < 0x80U) {
+    return 1;
+  } else if (lead >= 0xC2U && lead <= 0xDFU) {
+    length = 2;
+  } else if (lead >= 0xE0U && lead <= 0xEFU) {
+    length = 3;
+    low = lead == 0xE0U ? 0xA0U : 0x80U;
+    high = lead == 0xEDU ? 0x9FU : 0xBFU;
+  } else if (lead >= 0xF0U && lead <= 0xF4U) {
+    length = 4;
+    low = lead == 0xF0U ? 0x90U : 0x80U;
+    high = lead == 0xF4U ? 0x8FU : 0xBFU;
+  } else {
+    return 0;
+  }
+  for (std::size_t k = 1; k < length; ++k) {
+    const unsigned byte = at(i + k);
+    if (byte < (k == 1 ? low : 0x80U) || byte > (k == 1 ? high : 0xBFU)) {
+      return 0;
+    }
+  }
+  return length;
+}
+
+// A JSON string of `text`, valid whatever the bytes: control characters escaped, a byte that is
+// not part of valid UTF-8 (a file name from the command line can be anything) as U+FFFD.
 std::string jsonString(const std::string& text) {
   std::ostringstream out;
   out << '"';
-  for (const char c : text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    const std::size_t length = utf8Length(text, i);
+    if (length == 0) {
+      out << "\\ufffd";
+      ++i;
+      continue;
+    }
     if (c == '"' || c == '\\') {
       out << '\\' << c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
       out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c)
           << std::dec;
     } else {
-      out << c;
+      out.write(text.data() + i, static_cast<std::streamsize>(length));
     }
+    i += length;
   }
   out << '"';
   return out.str();
@@ -297,12 +374,18 @@ std::string controlReport(const sim::GroundTruth& truth) {
   return j.str();
 }
 
+// The kernel's counters, all 0 when the firmware never started its scheduler.
+kernel::KernelStats firmwareStats() {
+  const kernel::SchedulerCore* core = kernel::SchedulerCore::active();
+  return core != nullptr ? core->kernelStats() : kernel::KernelStats{};
+}
+
 std::string report(const Options& options, const sim::Scenario& scenario, uint64_t seed,
                    double wallS, const std::vector<std::string>& failures) {
   const sim::GroundTruth truth = run.world->groundTruth();
   const hil::sil::WorldLinkCounters& link = run.link->counters();
   const board::link::LinkCounters firmwareLink = board::link::counters();
-  const kernel::KernelStats kernelStats = kernel::SchedulerCore::active()->kernelStats();
+  const kernel::KernelStats kernelStats = firmwareStats();
   const double simS = run.world->timeS();
   std::ostringstream j;
   j << std::setprecision(10);
@@ -446,6 +529,9 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
 
   std::vector<std::string> failures;
+  if (firmwareStats().ticks == 0) {
+    failures.push_back("the firmware never ticked");
+  }
   if (kernel::port::host::hasWatchdogExpired()) {
     failures.push_back("the firmware's watchdog expired");
   }

@@ -208,14 +208,7 @@ std::string defaultRobotParamsPath() {
 LoadResult<RobotParams> loadRobotParams(const std::string& path) {
   const YamlFields f(path);
   try {
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(path);
-    } catch (const YAML::BadFile&) {
-      throw ConfigError(path, 0, 0, "(file)", "cannot open the file");
-    } catch (const YAML::ParserException& e) {
-      throw ConfigError(path, e.mark.line + 1, e.mark.column + 1, "(syntax)", e.msg);
-    }
+    const YAML::Node root = f.loadDocument(nullptr);
     f.requireMap(root, "");
     RobotParams params;
     params.physicsStepS = f.parameter(root, "", "physicsStepS", 1e-5, 1e-3);
@@ -230,12 +223,15 @@ LoadResult<RobotParams> loadRobotParams(const std::string& path) {
     readWaterSensors(f, root, params.waterSensors);
     readRadio(f, root, params.radio);
     readTurn(f, root, params.turn);
+    f.requireAllKeysRead(root);
     return LoadResult<RobotParams>::success(std::move(params));
   } catch (const ConfigError& e) {
     return LoadResult<RobotParams>::failure(e);
   } catch (const YAML::Exception& e) {
     return LoadResult<RobotParams>::failure(
         ConfigError(path, e.mark.line + 1, e.mark.column + 1, "(yaml)", e.msg));
+  } catch (const std::exception& e) {  // e.g. std::ios_failure, std::bad_alloc
+    return LoadResult<RobotParams>::failure(ConfigError(path, 0, 0, "(file)", e.what()));
   }
 }
 

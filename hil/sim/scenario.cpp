@@ -35,21 +35,26 @@ constexpr double kTurnRadiusStepDiameters = 0.125;
 constexpr double kMinTurnRadiusDiameters = 0.5;
 constexpr double kMaxTurnRadiusDiameters = 63 * kTurnRadiusStepDiameters;
 
-// Refuses keys other than `allowed` in a mapping: a misspelt optional field would otherwise be
-// ignored silently and change what a run measures.
+// Refuses keys other than `allowed` in a mapping at once (before the reads that would fail on
+// a missing field), with a did-you-mean: a misspelt optional field would otherwise be ignored
+// silently and change what a run measures. Mappings without such a list get the same check
+// after the load (YamlFields::requireAllKeysRead).
 void requireKnownKeys(const YamlFields& f, const YAML::Node& map, const std::string& path,
                       std::initializer_list<const char*> allowed) {
+  const std::set<std::string> names(allowed.begin(), allowed.end());
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string key = it->first.Scalar();
-    bool known = false;
+    if (names.count(key) != 0) {
+      continue;
+    }
     std::string list;
     for (const char* name : allowed) {
-      known = known || key == name;
       list += (list.empty() ? "" : ", ") + std::string(name);
     }
-    if (!known) {
-      f.fail(it->first, map, YamlFields::join(path, key), "unknown field (expected " + list + ")");
-    }
+    const std::string near = YamlFields::closest(key, names);
+    f.fail(it->first, map, YamlFields::join(path, key),
+           "unknown field" + (near.empty() ? std::string() : "; did you mean '" + near + "'?") +
+               " (expected " + list + ")");
   }
 }
 
@@ -473,20 +478,17 @@ LoadResult<Scenario> loadFrom(const std::string& name, const std::string& baseDi
                               const std::string* text) {
   const YamlFields f(name);
   try {
-    YAML::Node root;
-    try {
-      root = text ? YAML::Load(*text) : YAML::LoadFile(name);
-    } catch (const YAML::BadFile&) {
-      throw ConfigError(name, 0, 0, "(file)", "cannot open the file");
-    } catch (const YAML::ParserException& e) {
-      throw ConfigError(name, e.mark.line + 1, e.mark.column + 1, "(syntax)", e.msg);
-    }
-    return LoadResult<Scenario>::success(readScenario(f, root, baseDir));
+    const YAML::Node root = f.loadDocument(text);
+    Scenario scenario = readScenario(f, root, baseDir);
+    f.requireAllKeysRead(root);
+    return LoadResult<Scenario>::success(std::move(scenario));
   } catch (const ConfigError& e) {
     return LoadResult<Scenario>::failure(e);
   } catch (const YAML::Exception& e) {
     return LoadResult<Scenario>::failure(
         ConfigError(name, e.mark.line + 1, e.mark.column + 1, "(yaml)", e.msg));
+  } catch (const std::exception& e) {  // e.g. std::ios_failure, std::bad_alloc
+    return LoadResult<Scenario>::failure(ConfigError(name, 0, 0, "(file)", e.what()));
   }
 }
 

@@ -1,10 +1,12 @@
-// hil/sim/yaml_fields.hpp — checked reads of YAML fields that fail with a ConfigError naming the
-// file, line, column and field path (internal to the world model's loaders).
-// SPDX-License-Identifier: Apache-2.0
+// hil/sim/yaml_fields.hpp — strict YAML documents and checked reads of their fields that fail with
+// a ConfigError naming the file, line, column and field path (internal to the world model's
+// loaders). SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -13,11 +15,29 @@
 namespace hil::sim {
 
 /// Reads fields of one YAML file. Every failure throws ConfigError; the public loaders catch it.
+///
+/// Strictness: loadDocument() refuses a file that is not text (NUL bytes, invalid UTF-8) and any
+/// mapping that repeats a key; every field read (has(), required() and the reads built on them)
+/// is remembered per mapping, and requireAllKeysRead() then refuses every key the loader never
+/// asked for, with a did-you-mean among the keys it did ask for in that mapping.
 class YamlFields {
  public:
+  /// Largest file loadDocument() reads.
+  static constexpr std::size_t kMaxFileBytes = 4U << 20U;
+
   explicit YamlFields(std::string file) : file_(std::move(file)) {}
 
   const std::string& file() const { return file_; }
+
+  /// Parses `*text`, or the file when text is null: a readable file (not a directory) of at
+  /// most kMaxFileBytes, valid UTF-8 without NUL bytes, YAML syntax, no mapping with a repeated
+  /// or non-scalar key.
+  YAML::Node loadDocument(const std::string* text) const;
+  /// Refuses the first key (in document order) of a mapping the loader read from that it never
+  /// asked for: "unknown field; did you mean 'x'? (expected a, b, c)".
+  void requireAllKeysRead(const YAML::Node& root) const;
+  /// The closest of `candidates` to `key` when it is close enough to be a misspelling, else "".
+  static std::string closest(const std::string& key, const std::set<std::string>& candidates);
 
   /// Throws ConfigError at the node's mark (or at `fallback`'s if the node has none).
   [[noreturn]] void fail(const YAML::Node& at, const std::string& field,
@@ -63,7 +83,12 @@ class YamlFields {
                       double min, double max) const;
 
  private:
+  void consult(const YAML::Node& map, const char* key) const;
+  void checkKeys(const YAML::Node& node, const std::string& path) const;
+
   std::string file_;
+  /// Keys asked for, by the position of their mapping in the document.
+  mutable std::map<int, std::set<std::string>> consulted_;
 };
 
 }  // namespace hil::sim

@@ -21,8 +21,10 @@
 #include <fcntl.h>
 #include <gelf.h>
 #include <libelf.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdarg>
@@ -64,6 +66,41 @@ constexpr uint32_t kDataSpaceOffset = 0x800000;  // avr-gcc places SRAM at 0x800
                " [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S] [--profile-from S]\n",
                problem);
   std::exit(2);
+}
+
+/// Longest run and latest time an option may name: a simulated day.
+constexpr double kMaxSeconds = 86400.0;
+
+// `text` as a whole finite decimal number in [min, max] into `value`; false for "nan", "inf",
+// "1e999", "2x", " 3", "0x10", an empty text or a value outside the range.
+bool parseNumber(const char* text, double min, double max, double& value) {
+  if (*text == '\0' || std::strspn(text, "0123456789+-.eE") != std::strlen(text)) {
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const double parsed = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(parsed) || parsed < min ||
+      parsed > max) {
+    return false;
+  }
+  value = parsed;
+  return true;
+}
+
+// `text` as a whole decimal integer in [min, max] (no sign other than '-', no spaces).
+bool parseInteger(const std::string& text, long min, long max, long& value) {
+  if (text.empty() || text.find_first_not_of("-0123456789") != std::string::npos) {
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const long parsed = std::strtol(text.c_str(), &end, 10);
+  if (*end != '\0' || errno == ERANGE || parsed < min || parsed > max) {
+    return false;
+  }
+  value = parsed;
+  return true;
 }
 
 // Data-space symbols (variables) of the image, from its symbol table.
@@ -282,10 +319,8 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--seconds" && i + 1 < argc) {
-      char* end = nullptr;
-      seconds = std::strtod(argv[++i], &end);
-      if (*end != '\0' || seconds <= 0.0) {
-        usage("--seconds needs a number > 0");
+      if (!parseNumber(argv[++i], 1e-6, kMaxSeconds, seconds)) {
+        usage("--seconds needs a number of seconds in [1e-6, 86400]");
       }
     } else if (arg == "--uart-out" && i + 1 < argc) {
       uartPath = argv[++i];
@@ -300,35 +335,26 @@ int main(int argc, char** argv) {
     } else if (arg == "--adc" && i + 1 < argc) {
       const std::string spec = argv[++i];
       const std::size_t equals = spec.find('=');
-      char* end = nullptr;
-      const long channel = std::strtol(spec.substr(0, equals).c_str(), &end, 10);
-      const bool isChannelOk =
-          equals != std::string::npos && *end == '\0' && channel >= 0 && channel < 16;
-      const long millivolts =
-          isChannelOk ? std::strtol(spec.substr(equals + 1).c_str(), &end, 10) : -1;
-      if (!isChannelOk || *end != '\0' || millivolts < 0 || millivolts > 5000) {
+      long channel = -1;
+      long millivolts = -1;
+      if (equals == std::string::npos || !parseInteger(spec.substr(0, equals), 0, 15, channel) ||
+          !parseInteger(spec.substr(equals + 1), 0, 5000, millivolts)) {
         usage("--adc needs CHANNEL=MILLIVOLTS with CHANNEL 0..15 and 0..5000 mV");
       }
       adcInputs.emplace_back(static_cast<int>(channel), static_cast<uint32_t>(millivolts));
     } else if (arg == "--uart-in-at" && i + 1 < argc) {
-      char* end = nullptr;
-      uartInputAtS = std::strtod(argv[++i], &end);
-      if (*end != '\0' || uartInputAtS < 0.01) {
-        usage("--uart-in-at needs a time in seconds >= 0.01");
+      if (!parseNumber(argv[++i], 0.01, kMaxSeconds, uartInputAtS)) {
+        usage("--uart-in-at needs a time in seconds in [0.01, 86400]");
       }
     } else if (arg == "--mpu6050") {
       withMpu6050 = true;
     } else if (arg == "--encoders" && i + 1 < argc) {
-      char* end = nullptr;
-      encoderEdgesPerSecond = std::strtod(argv[++i], &end);
-      if (*end != '\0' || !(std::fabs(encoderEdgesPerSecond) <= 100000.0)) {  // NaN too
+      if (!parseNumber(argv[++i], -100000.0, 100000.0, encoderEdgesPerSecond)) {
         usage("--encoders needs edges per second per wheel, -100000..100000 (0 = none)");
       }
     } else if (arg == "--profile-from" && i + 1 < argc) {
-      char* end = nullptr;
-      profileFromS = std::strtod(argv[++i], &end);
-      if (*end != '\0' || profileFromS < 0.0) {
-        usage("--profile-from needs a time in seconds >= 0");
+      if (!parseNumber(argv[++i], 0.0, kMaxSeconds, profileFromS)) {
+        usage("--profile-from needs a time in seconds in [0, 86400]");
       }
     } else if (arg == "--read" && i + 1 < argc) {
       reads.emplace_back(argv[++i]);
@@ -345,6 +371,12 @@ int main(int argc, char** argv) {
   avr_global_logger_set(&logToStderr);
   elf_firmware_t firmware;
   std::memset(&firmware, 0, sizeof firmware);
+  struct stat imageInfo = {};
+  // simavr "reads" a directory as an empty image and then runs erased flash until it crashes.
+  if (stat(image, &imageInfo) != 0 || !S_ISREG(imageInfo.st_mode)) {
+    std::fprintf(stderr, "pipenav-simavr: cannot read %s: not a regular file\n", image);
+    return 2;
+  }
   if (elf_read_firmware(image, &firmware) != 0) {
     std::fprintf(stderr, "pipenav-simavr: cannot read %s as an AVR ELF image\n", image);
     return 2;

@@ -1,0 +1,80 @@
+# tests/unit/hil/python/test_strict_inputs.py — bad input through pipenav_hil raises the documented
+# exception types (hil/python/README.md, "Errors"), never a crash or a poisoned world.
+# SPDX-License-Identifier: Apache-2.0
+"""Strict inputs of the pipenav_hil world bindings."""
+import math
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+import pytest
+
+
+@pytest.fixture
+def straight(hil: ModuleType, scenarios_dir: Path) -> Any:
+    return hil.load_scenario(str(scenarios_dir / "straight.yaml"))
+
+
+@pytest.mark.parametrize("seed", [-1, 2**63, 2**64, -(2**70)])
+def test_a_seed_out_of_range_raises_value_error(hil: ModuleType, straight: Any, seed: int) -> None:
+    with pytest.raises(ValueError, match=r"seed must be in 0\.\.2\*\*63-1"):
+        hil.World(straight, seed)
+
+
+@pytest.mark.parametrize("seed", [1.5, "3", True, b"1"])
+def test_a_seed_that_is_not_an_int_raises_type_error(hil: ModuleType, straight: Any, seed: Any) -> None:
+    with pytest.raises(TypeError, match="seed must be an int or None"):
+        hil.World(straight, seed)
+
+
+def test_the_largest_seed_is_accepted(hil: ModuleType, straight: Any) -> None:
+    hil.World(straight, 2**63 - 1).step()
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+def test_non_finite_duties_raise_and_leave_the_world_usable(
+    hil: ModuleType, straight: Any, bad: float
+) -> None:
+    world = hil.World(straight, 1)
+    with pytest.raises(ValueError, match=r"duties\[1\] must be a finite number"):
+        world.set_motor_duties([0.5, bad, 0.5])
+    with pytest.raises(ValueError, match="duty must be a finite number"):
+        world.set_motor_duty(2, bad)
+    world.set_motor_duties([0.5, 0.5, 0.5])
+    world.run(500)
+    truth = world.ground_truth()
+    assert math.isfinite(truth.speed_mps) and truth.speed_mps > 0.0
+    assert all(math.isfinite(w) for w in truth.wheel_speed_radps)
+
+
+def test_a_negative_step_count_raises_type_error(hil: ModuleType, straight: Any) -> None:
+    with pytest.raises(TypeError):
+        hil.World(straight, 1).run(-1)
+
+
+def test_strict_scenario_rules_raise_scenario_error(hil: ModuleType, scenarios_dir: Path) -> None:
+    text = (scenarios_dir / "straight.yaml").read_text()
+    base = str(scenarios_dir)
+    cases = {
+        "unknown field; did you mean 'route'?": text.replace("route:", "rout:"),
+        "duplicate key": text + "name: again\n",
+        "NUL byte": text.replace("name:", "name:\0", 1),
+    }
+    for problem, broken in cases.items():
+        with pytest.raises(hil.ScenarioError) as caught:
+            hil.load_scenario_text(broken, "inline.yaml", base)
+        assert problem in caught.value.problem, str(caught.value)
+        assert isinstance(caught.value, ValueError)
+        assert caught.value.line > 0 and caught.value.column > 0
+
+
+def test_invalid_utf8_and_directories_raise_scenario_error(
+    hil: ModuleType, scenarios_dir: Path, tmp_path: Path
+) -> None:
+    bad = tmp_path / "latin1.yaml"
+    bad.write_bytes((scenarios_dir / "straight.yaml").read_bytes().replace(b"name:", b"name: \xe9", 1))
+    with pytest.raises(hil.ScenarioError, match=r"invalid UTF-8 \(byte 0xE9\)"):
+        hil.load_scenario(str(bad))
+    with pytest.raises(hil.ScenarioError, match="is a directory") as caught:
+        hil.load_scenario(str(scenarios_dir))
+    assert caught.value.field == "(file)" and caught.value.line == 0
