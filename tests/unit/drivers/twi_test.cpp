@@ -273,6 +273,39 @@ TEST_F(TwiBusTest, RoutesByAddressAndTakesTheWireTime) {
   EXPECT_EQ(bus.log()[0].result, TwiStatus::Done);
 }
 
+// A long native or SIL run makes ~1000 transactions a simulated second: the log keeps only the
+// latest, so memory stays flat (it grew without bound before, 25 KB per simulated second).
+TEST_F(TwiBusTest, LogKeepsOnlyTheLatestTransactions) {
+  host::TwiBus bus;
+  EchoDevice device;
+  bus.attach(0x68, &device);
+  const std::size_t total = host::TwiBus::kDefaultLogLimit * 3 + 7;
+  for (std::size_t i = 0; i < total; ++i) {
+    const uint8_t tx[1] = {static_cast<uint8_t>(i)};
+    uint8_t rx[1] = {};
+    ASSERT_TRUE(bus.start(0x68, tx, 1, rx, 1));
+    clock::advanceCycles(drivers::twiWireCycles(1, 1, 400000UL));
+    ASSERT_EQ(bus.poll(), TwiStatus::Done);
+  }
+  EXPECT_EQ(bus.transactionCount(), total);
+  ASSERT_EQ(bus.log().size(), host::TwiBus::kDefaultLogLimit);
+  EXPECT_EQ(bus.log().back().written, std::vector<uint8_t>{static_cast<uint8_t>(total - 1)});
+  EXPECT_EQ(bus.log().back().result, TwiStatus::Done);
+  EXPECT_EQ(bus.log().front().written,
+            std::vector<uint8_t>{static_cast<uint8_t>(total - host::TwiBus::kDefaultLogLimit)});
+  bus.setLogLimit(2);
+  ASSERT_EQ(bus.log().size(), 2U);
+  EXPECT_EQ(bus.log().back().written, std::vector<uint8_t>{static_cast<uint8_t>(total - 1)});
+  bus.setLogLimit(0);
+  const uint8_t tx[1] = {0x3B};
+  uint8_t rx[1] = {};
+  ASSERT_TRUE(bus.start(0x68, tx, 1, rx, 1));
+  clock::advanceCycles(drivers::twiWireCycles(1, 1, 400000UL));
+  EXPECT_EQ(bus.poll(), TwiStatus::Done);
+  EXPECT_TRUE(bus.log().empty());
+  EXPECT_EQ(bus.transactionCount(), total + 1);
+}
+
 TEST_F(TwiBusTest, NobodyAtTheAddressIsAnAddressNack) {
   host::TwiBus bus;
   const uint8_t tx[1] = {0x75};
