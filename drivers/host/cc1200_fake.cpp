@@ -526,6 +526,18 @@ InjectResult Cc1200Fake::injectPacket(const std::vector<uint8_t>& payload, int8_
     bytes.push_back(lastPacketRssi_);
     bytes.push_back(lastPacketLqi_);
   }
+  return deliverRxBytes(bytes);
+}
+
+InjectResult Cc1200Fake::injectRxBytes(const std::vector<uint8_t>& bytes) {
+  if (state_ != FakeRadioState::Rx || transitionalLeft_ > 0) {
+    return InjectResult::NotInRx;
+  }
+  setSync(true);
+  return deliverRxBytes(bytes);
+}
+
+InjectResult Cc1200Fake::deliverRxBytes(const std::vector<uint8_t>& bytes) {
   for (const uint8_t byte : bytes) {
     if (rxFifo_.size() >= cc::kFifoBytes) {
       enterRxFifoError(cc::MarcStatus1::RxFifoOverflow);

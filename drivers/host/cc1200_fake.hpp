@@ -55,6 +55,11 @@ class Cc1200Fake {
   /// In variable-length mode the length byte is added; with APPEND_STATUS the two status bytes.
   InjectResult injectPacket(const std::vector<uint8_t>& payload, int8_t rssiDbm, uint8_t lqi,
                             bool crcOk);
+  /// Raw bytes into the RX FIFO as the packet engine would hand them over (length byte and
+  /// appended status included, nothing checked): a corrupt length byte, a misconfigured
+  /// PKT_LEN, or fuzz input for the driver's RX path. NotInRx unless listening; Overflow (and
+  /// RX_FIFO_ERR) when the FIFO fills.
+  InjectResult injectRxBytes(const std::vector<uint8_t>& bytes);
   /// Ends the packet on air after STX: takes it from the TX FIFO into transmitted(), GPIO0
   /// falls, the radio goes to TXOFF_MODE. If the FIFO holds less than the packet (or an
   /// underflow was armed) it enters TX_FIFO_ERR instead. False if not in TX.
@@ -101,6 +106,7 @@ class Cc1200Fake {
   uint8_t dataByte(uint8_t mosi);
   void applyStrobe(uint8_t strobe);
   void enterRxOrTx(FakeRadioState target);
+  InjectResult deliverRxBytes(const std::vector<uint8_t>& bytes);
   void startTx();
   void enterTxFifoError(drivers::cc1200::MarcStatus1 reason);
   void enterRxFifoError(drivers::cc1200::MarcStatus1 reason);

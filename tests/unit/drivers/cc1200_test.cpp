@@ -451,12 +451,16 @@ TEST_F(Cc1200MockTest, PartialPacketIsKeptUntilComplete) {
   EXPECT_TRUE(packet.crcOk);
 }
 
-TEST_F(Cc1200MockTest, BadLengthByteFlushesAndRestartsRx) {
+// Every length byte the RX FIFO cannot hold with its status bytes: 126 is the first (1 + 126 +
+// 2 = 129 > 128 FIFO bytes: a driver one byte too lax would wait for ever for the last byte).
+class Cc1200BadLengthTest : public Cc1200MockTest, public ::testing::WithParamInterface<uint8_t> {};
+
+TEST_P(Cc1200BadLengthTest, BadLengthByteFlushesAndRestartsRx) {
   InSequence order;
   expectFrame({{0xAF, 0x10}, {0xD7, 0x10}, {0x00, 0x10}});
-  expectFrame({{0xBF, 0x10}, {0x00, 0xC8}});  // 200 > 125
-  expectFrame({{0x3A, 0x10}});                // SFRX (ignored in RX)
-  expectFrame({{0x36, 0x10}});                // SIDLE
+  expectFrame({{0xBF, 0x10}, {0x00, GetParam()}});  // > 125
+  expectFrame({{0x3A, 0x10}});                      // SFRX (ignored in RX)
+  expectFrame({{0x36, 0x10}});                      // SIDLE
   expectFrame({{0x3D, 0x00}});
   expectFrame({{0x3A, 0x00}});  // SFRX
   expectFrame({{0x34, 0x00}});  // SRX
@@ -465,6 +469,10 @@ TEST_F(Cc1200MockTest, BadLengthByteFlushesAndRestartsRx) {
   EXPECT_EQ(radio_.readPacket(packet), Cc1200Error::BadLength);
   EXPECT_EQ(radio_.counters().badLengths, 1);
 }
+
+INSTANTIATE_TEST_SUITE_P(AboveTheFifo, Cc1200BadLengthTest,
+                         ::testing::Values(uint8_t{cc::kMaxRxPayloadBytes + 1}, uint8_t{200},
+                                           uint8_t{255}));
 
 TEST_F(Cc1200MockTest, GpioInterruptOnlySetsAFlag) {
   EXPECT_CALL(spi_, transfer(_)).Times(0);
@@ -686,6 +694,32 @@ TEST_F(Cc1200FakeTest, PacketLongerThanPktLenIsDiscardedByTheChip) {
   uint8_t reason = 0;
   ASSERT_EQ(radio_.readRegister(cc::Register::MARC_STATUS1, reason), Cc1200Error::None);
   EXPECT_EQ(reason, static_cast<uint8_t>(cc::MarcStatus1::MaximumLengthExceeded));
+}
+
+// A length byte the packet engine should have refused (corrupt, or PKT_LEN misconfigured) that
+// reaches the FIFO: 126 is one more than the FIFO holds with the status bytes; it must be
+// refused at once (a lax check would wait for ever for a byte that cannot come), and the radio
+// must receive the next packet. 125 is the largest that is read.
+TEST_F(Cc1200FakeTest, LengthByteAboveTheFifoIsRefusedAndRxResumes) {
+  bringUp();
+  std::vector<uint8_t> raw = {static_cast<uint8_t>(cc::kMaxRxPayloadBytes + 1)};
+  const std::vector<uint8_t> body = pattern(cc::kFifoBytes - 1U);
+  raw.insert(raw.end(), body.begin(), body.end());
+  ASSERT_EQ(fake_.injectRxBytes(raw), host::InjectResult::Accepted);
+  EXPECT_EQ(fake_.rxFifoSize(), cc::kFifoBytes);
+  drivers::Cc1200Packet packet = {};
+  EXPECT_EQ(radio_.readPacket(packet), Cc1200Error::BadLength);
+  EXPECT_EQ(radio_.counters().badLengths, 1);
+  EXPECT_EQ(fake_.rxFifoSize(), 0U);
+  EXPECT_EQ(fake_.state(), host::FakeRadioState::Rx);
+  std::vector<uint8_t> largest = {cc::kMaxRxPayloadBytes};
+  const std::vector<uint8_t> payload = pattern(cc::kMaxRxPayloadBytes);
+  largest.insert(largest.end(), payload.begin(), payload.end());
+  largest.push_back(0xC0);  // RSSI -64 dBm
+  largest.push_back(0x85);  // CRC ok, LQI 5
+  ASSERT_EQ(fake_.injectRxBytes(largest), host::InjectResult::Accepted);
+  ASSERT_EQ(radio_.readPacket(packet), Cc1200Error::None);
+  EXPECT_EQ(std::vector<uint8_t>(packet.payload, packet.payload + packet.length), payload);
 }
 
 TEST_F(Cc1200FakeTest, RxFifoOverflowIsRecoveredAndRxResumes) {

@@ -34,10 +34,15 @@ void taskB() {
 }
 void taskC() { trace.runs.emplace_back(tickIndexNow(), 'C'); }
 
-// 1.5 ms of work every 1 ms until the watchdog has expired (so the test ends).
+// 1.5 ms of work every 1 ms until the watchdog has expired, and at most kOverloadedRuns times:
+// with a broken watchdog rule the dispatcher would otherwise fall behind for ever (the test spun
+// for minutes until ctest's timeout); bounded, it catches up and the test's checks fail at once.
+constexpr uint32_t kOverloadedRuns = 2000;  // 3 s of work: 12x the 250 ms watchdog
+uint32_t overloadedRuns = 0;
 bool watchdogExpiredDuringRun = false;
 void overloadedTask() {
-  if (!host::hasWatchdogExpired()) {
+  if (!host::hasWatchdogExpired() && overloadedRuns < kOverloadedRuns) {
+    ++overloadedRuns;
     host::advanceCycles(kCyclesPerTick + kCyclesPerTick / 2);
   }
 }
@@ -172,9 +177,10 @@ TEST_F(SchedulerTest, LongTaskCausesTickOverrunDeadlineMissAndCatchUpInPhase) {
   EXPECT_EQ(k.ticks, 3U);
   EXPECT_EQ(k.tickPasses, 3U) << "the dispatcher caught up on the pending ticks";
   EXPECT_EQ(lettersAtTick(0), "A");
-  // C of tick 0 completed during tick 2 (> its 1-tick deadline); its releases 1 and 2 were
-  // served late in the catch-up passes too.
-  EXPECT_GE(scheduler.taskStats(1).deadlineMisses, 1U);
+  // C of tick 0 completed during tick 2 (> its 1-tick deadline), and its release 1, served
+  // in the first catch-up pass (one tick late: that pass is late and checks deadlines), ran
+  // into release 2. Release 2 is served on time in the last pass: exactly 2 misses.
+  EXPECT_EQ(scheduler.taskStats(1).deadlineMisses, 2U);
   EXPECT_EQ(scheduler.taskStats(1).runs, 3U);
   EXPECT_EQ(scheduler.taskStats(0).deadlineMisses, 0U) << "A finished before its next release";
   EXPECT_GE(k.watchdogWithheld, 1U);
@@ -193,12 +199,14 @@ TEST_F(SchedulerTest, WatchdogIsFedEveryHealthyTickAndNeverExpires) {
 }
 
 TEST_F(SchedulerTest, PersistentDeadlineMissesStarveTheWatchdog) {
+  overloadedRuns = 0;
   const kernel::TaskSpec tasks[] = {{"slow", &overloadedTask, 1, 0, 2000}};
   kernel::Scheduler<1> scheduler(tasks);
   scheduler.start();
   host::advanceToNextTick();
   scheduler.dispatch();  // falls ever further behind until the watchdog has expired
   EXPECT_TRUE(host::hasWatchdogExpired());
+  EXPECT_LT(overloadedRuns, kOverloadedRuns) << "the watchdog expired before the bound";
   EXPECT_GT(scheduler.taskStats(0).deadlineMisses, 100U);
   EXPECT_GT(scheduler.kernelStats().watchdogWithheld, 100U);
   EXPECT_GT(scheduler.kernelStats().tickOverruns, 100U);
