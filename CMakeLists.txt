@@ -5,6 +5,8 @@ project(pipenav VERSION 0.1.0 LANGUAGES C CXX ASM)
 
 set(PIPENAV_TARGET "host" CACHE STRING "What this build tree makes: robot, relay, native or host")
 set_property(CACHE PIPENAV_TARGET PROPERTY STRINGS robot relay native host)
+# The fuzz preset: host build with clang's libFuzzer and sanitizers (tests/fuzz, docs/fuzzing.md).
+option(PIPENAV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 if(PIPENAV_TARGET MATCHES "^(robot|relay)$")
   if(NOT CMAKE_SYSTEM_PROCESSOR STREQUAL "avr")

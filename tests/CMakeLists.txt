@@ -10,6 +10,7 @@ add_subdirectory(unit/hil/lqr)
 add_subdirectory(unit/hil/python)
 add_subdirectory(unit/drivers)
 add_subdirectory(target/host)
+add_subdirectory(fuzz)
 
 # Layout check: every C++ file as .clang-format (STYLE.md) lays it out.
 find_program(CLANG_FORMAT clang-format REQUIRED)

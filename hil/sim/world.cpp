@@ -51,7 +51,6 @@ World::World(const Scenario& scenario) : World(scenario, scenario.seed) {}
 World::World(const Scenario& scenario, uint64_t seed)
     : scenario_(scenario),
       stepS_(scenario.robot.physicsStepS),
-      seed_(seed),
       plant_(scenario_.robot),
       battery_(scenario_.robot.battery),
       imu_(scenario_.robot.imu, seed),

@@ -152,7 +152,6 @@ class World {
 
   Scenario scenario_;
   double stepS_;
-  uint64_t seed_;
   RobotPlant plant_;
   Battery battery_;
   ImuModel imu_;
@@ -173,7 +172,6 @@ class World {
   double sinRoll_ = 0.0;
   PlantEnvironment environment_;
   Eigen::Matrix3d pipeFrame_ = Eigen::Matrix3d::Identity();
-  double centripetalYPerM_ = 0.0;
   std::array<double, kWheels> slipDistanceM_{};
   std::vector<TurnRecord> turns_;
   int activeTurn_ = -1;
