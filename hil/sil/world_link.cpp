@@ -138,7 +138,7 @@ void WorldLink::pushRadioPacket(const sim::ReceivedPacket& packet,
   start.lengthBytes = static_cast<uint8_t>(packet.bytes.size());
   start.rssiDbm = clampTo<int8_t>(packet.rssiDbm, -128, 127);
   start.lqi = kDeliveredLqi;
-  start.crcOk = 1;
+  start.crcOk = packet.crcOk ? 1 : 0;
   protocol::PacketSegmenter segmenter;
   if (segmenter.begin(start, packet.bytes.data()) != protocol::Error::None) {
     return;

@@ -6,6 +6,7 @@ find_package(yaml-cpp REQUIRED)
 
 add_library(pipenav_world STATIC
   battery.cpp
+  faults.cpp
   gear_motor.cpp
   pipe_network.cpp
   plant.cpp

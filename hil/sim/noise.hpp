@@ -18,6 +18,7 @@ enum class NoiseStream : uint64_t {
   Rangefinder = 4,
   Radio = 5,
   Bias = 6,
+  Fault = 7,
 };
 
 /// One noise stream. Not thread-safe; no global state.

@@ -77,6 +77,7 @@ struct ReceivedPacket {
   double rssiDbm = 0.0;
   double startS = 0.0;
   double endS = 0.0;
+  bool crcOk = true;  ///< false when a fault flipped bits (World's radioCorruption)
 };
 
 /// Counters of the channel's verdicts.

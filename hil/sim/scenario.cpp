@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "hil/sim/plant.hpp"
 #include "hil/sim/yaml_fields.hpp"
 
 namespace hil::sim {
@@ -350,6 +351,62 @@ std::string directoryOf(const std::string& path) {
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
 }
 
+FaultSpec readFault(const YamlFields& f, const YAML::Node& node, const std::string& path,
+                    double routeLengthM) {
+  f.requireMap(node, path);
+  FaultSpec fault;
+  fault.line = node.Mark().line + 1;
+  const std::string name = f.text(node, path, "kind");
+  const std::optional<FaultKind> kind = faultKindNamed(name);
+  if (!kind) {
+    f.fail(node["kind"], node, YamlFields::join(path, "kind"),
+           "expected imuStuck, imuBias, encoderStuck, encoderReversed, batterySag, radioLoss or "
+           "radioCorruption, not '" +
+               name + "'");
+  }
+  fault.kind = *kind;
+  if (f.has(node, "atRouteM")) {
+    if (f.has(node, "atS")) {
+      f.fail(node["atRouteM"], node, YamlFields::join(path, "atRouteM"),
+             "give atS or atRouteM, not both");
+    }
+    fault.atRouteM = f.number(node, path, "atRouteM", 0.0, routeLengthM);
+  } else {
+    fault.atS = f.number(node, path, "atS", 0.0, kMaxScheduleS);
+  }
+  if (f.has(node, "durationS")) {
+    fault.durationS = f.number(node, path, "durationS", 0.001, kMaxScheduleS);
+  }
+  switch (fault.kind) {
+    case FaultKind::ImuStuck:
+      break;
+    case FaultKind::ImuBias: {
+      fault.value = f.number(node, path, "gyroBiasDegps", -250.0, 250.0);
+      const std::string axis = f.text(node, path, "axis");
+      fault.axis = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+      if (fault.axis < 0) {
+        f.fail(node["axis"], node, YamlFields::join(path, "axis"),
+               "expected x, y or z, not '" + axis + "'");
+      }
+      break;
+    }
+    case FaultKind::EncoderStuck:
+    case FaultKind::EncoderReversed:
+      fault.wheel = static_cast<int>(f.integer(node, path, "wheel", 0, kWheels - 1));
+      break;
+    case FaultKind::BatterySag:
+      fault.value = f.number(node, path, "sagV", 0.0, 60.0);
+      break;
+    case FaultKind::RadioLoss:
+      fault.value = f.number(node, path, "lossRate", 0.0, 1.0);
+      break;
+    case FaultKind::RadioCorruption:
+      fault.value = f.number(node, path, "bitErrorRate", 0.0, 1.0);
+      break;
+  }
+  return fault;
+}
+
 Scenario readScenario(const YamlFields& f, const YAML::Node& root, const std::string& baseDir) {
   f.requireMap(root, "");
   Scenario sc;
@@ -470,6 +527,16 @@ Scenario readScenario(const YamlFields& f, const YAML::Node& root, const std::st
   // Motion commands and how their response is measured.
   if (f.has(root, "control")) {
     sc.control = readControl(f, root);
+  }
+
+  // Faults the world injects (hil/sim/faults.hpp).
+  if (f.has(root, "faults")) {
+    const YAML::Node faults = root["faults"];
+    f.requireSequence(faults, "faults");
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+      sc.faults.push_back(
+          readFault(f, faults[i], YamlFields::index("faults", i), sc.network.routeLengthM()));
+    }
   }
   return sc;
 }

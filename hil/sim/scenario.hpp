@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hil/sim/config_error.hpp"
+#include "hil/sim/faults.hpp"
 #include "hil/sim/pipe_network.hpp"
 #include "hil/sim/robot_params.hpp"
 
@@ -70,6 +71,7 @@ struct Scenario {
   PipeNetwork network;  ///< laid out, with the route built
   RobotStart start;
   std::optional<ControlSpec> control;  ///< absent: no commands, the SIL reports null metrics
+  std::vector<FaultSpec> faults;       ///< `faults:`, in file order (hil/sim/faults.hpp)
 };
 
 /// Reads a scenario, the robot parameter file it names (default hil/sim/params/robot.yaml),

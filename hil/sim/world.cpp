@@ -58,7 +58,11 @@ World::World(const Scenario& scenario, uint64_t seed)
       channel_(scenario_.robot.radio),
       radio_(std::make_unique<RadioMedium>(channel_, relayEndpoints(scenario_.network), seed)),
       adcNoise_(seed, NoiseStream::Adc),
-      rangeNoise_(seed, NoiseStream::Rangefinder) {
+      rangeNoise_(seed, NoiseStream::Rangefinder),
+      faultNoise_(seed, NoiseStream::Fault) {
+  for (const FaultSpec& fault : scenario_.faults) {
+    addFault(fault);
+  }
   rollRad_ = scenario_.start.rollRad;
   cosRoll_ = std::cos(rollRad_);
   sinRoll_ = std::sin(rollRad_);
@@ -132,7 +136,7 @@ void World::updateEnvironment() {
 
 void World::step() {
   updateEnvironment();
-  const double batteryV = battery_.isEmpty() ? 0.0 : battery_.terminalVoltageV();
+  const double batteryV = battery_.isEmpty() ? 0.0 : busVoltageV();
   const std::array<double, kWheels> volts{duty_[0] * batteryV, duty_[1] * batteryV,
                                           duty_[2] * batteryV};
   plant_.step(volts, environment_);
@@ -165,6 +169,7 @@ void World::step() {
   water_.step(pumpOn_ && !battery_.isEmpty(), leg.waterQualityV);
 
   ++step_;
+  updateFaults();
   updateTurn();
   updateStops();
   if (radio_->hasPending()) {
@@ -273,7 +278,74 @@ void World::updateStops() {
   }
 }
 
+std::size_t World::addFault(const FaultSpec& fault) {
+  faults_.push_back(fault);
+  faultStartS_.emplace_back();
+  updateFaults();
+  return faults_.size() - 1;
+}
+
+void World::updateFaults() {
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultSpec& f = faults_[i];
+    if (faultStartS_[i]) {
+      continue;
+    }
+    if ((f.atS && timeS() >= *f.atS - 1e-9) || (f.atRouteM && routeDistanceM_ >= *f.atRouteM)) {
+      faultStartS_[i] = timeS();
+    }
+  }
+}
+
+bool World::isFaultActive(std::size_t index) const {
+  if (index >= faults_.size() || !faultStartS_[index]) {
+    return false;
+  }
+  const std::optional<double>& duration = faults_[index].durationS;
+  return !duration || timeS() < *faultStartS_[index] + *duration - 1e-9;
+}
+
+std::optional<double> World::faultStartS(std::size_t index) const {
+  return index < faultStartS_.size() ? faultStartS_[index] : std::nullopt;
+}
+
+bool World::isActive(FaultKind kind, int wheel) const {
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    if (faults_[i].kind == kind && (wheel < 0 || faults_[i].wheel == wheel) && isFaultActive(i)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+double World::busVoltageV() const {
+  double sagV = 0.0;
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    if (faults_[i].kind == FaultKind::BatterySag && isFaultActive(i)) {
+      sagV += faults_[i].value;
+    }
+  }
+  return std::max(0.0, battery_.terminalVoltageV() - sagV);
+}
+
 ImuSample World::readImu() {
+  ImuSample sample = readImuModel();
+  if (hasLastImu_ && isActive(FaultKind::ImuStuck)) {
+    return lastImu_;  // the model still runs, so its noise stream stays the same with or without
+  }
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    if (faults_[i].kind == FaultKind::ImuBias && isFaultActive(i)) {
+      int16_t& axis = sample.gyroLsb[static_cast<std::size_t>(faults_[i].axis)];
+      const double lsb = static_cast<double>(axis) + faults_[i].value * 131.0;
+      axis = static_cast<int16_t>(std::clamp(std::nearbyint(lsb), -32768.0, 32767.0));
+    }
+  }
+  lastImu_ = sample;
+  hasLastImu_ = true;
+  return sample;
+}
+
+ImuSample World::readImuModel() {
   const double v = plant_.speedMps();
   // Acceleration of the CoM in B: along the pipe, plus centripetal in a bend.
   const Eigen::Vector3d accelB(plant_.accelerationMps2(), v * v * environment_.pipeRateZPerM,
@@ -292,16 +364,31 @@ EncoderSample World::readEncoders() const {
       scenario_.robot.motor.encoderCountsPerMotorRev * scenario_.robot.motor.gearRatio;
   EncoderSample s;
   for (int i = 0; i < kWheels; ++i) {
+    const auto w = static_cast<std::size_t>(i);
     const double revolutions = plant_.motor(i).wheelAngleRad() / (2.0 * kPi);
-    s.counts[static_cast<std::size_t>(i)] =
-        static_cast<int32_t>(std::floor(revolutions * countsPerWheelRev));
+    const auto trueCount = static_cast<int32_t>(std::floor(revolutions * countsPerWheelRev));
+    if (!hasEncoderCounts_) {
+      reportedCounts_[w] = trueCount;
+      trueCounts_[w] = trueCount;
+    }
+    const int32_t delta = trueCount - trueCounts_[w];
+    trueCounts_[w] = trueCount;
+    if (isActive(FaultKind::EncoderStuck, i)) {
+      // held
+    } else if (isActive(FaultKind::EncoderReversed, i)) {
+      reportedCounts_[w] -= delta;
+    } else {
+      reportedCounts_[w] += delta;
+    }
+    s.counts[w] = reportedCounts_[w];
   }
+  hasEncoderCounts_ = true;
   return s;
 }
 
 uint16_t World::readBatteryAdc() {
-  return adcCounts(battery_.terminalVoltageV() * scenario_.robot.adc.batteryDividerRatio,
-                   scenario_.robot.adc, adcNoise_);
+  return adcCounts(busVoltageV() * scenario_.robot.adc.batteryDividerRatio, scenario_.robot.adc,
+                   adcNoise_);
 }
 
 std::optional<RangeSample> World::readRangefinder() {
@@ -334,7 +421,40 @@ TransmitStatus World::transmit(const RadioEndpoint& from, const std::vector<uint
   return radio_->transmit(from, fifoBytes, timeS());
 }
 
-std::vector<ReceivedPacket> World::takePackets(const RadioEndpoint& to) { return radio_->take(to); }
+std::vector<ReceivedPacket> World::takePackets(const RadioEndpoint& to) {
+  std::vector<ReceivedPacket> packets = radio_->take(to);
+  if (to.role != RadioRole::Robot || faults_.empty()) {
+    return packets;
+  }
+  std::vector<ReceivedPacket> kept;
+  for (ReceivedPacket& packet : packets) {
+    bool isLost = false;
+    for (std::size_t i = 0; i < faults_.size(); ++i) {
+      if (!isFaultActive(i)) {
+        continue;
+      }
+      if (faults_[i].kind == FaultKind::RadioLoss && faultNoise_.uniform() < faults_[i].value) {
+        isLost = true;
+      }
+      if (faults_[i].kind == FaultKind::RadioCorruption) {
+        // Bit errors after the length byte (a corrupt length is the packet engine's to refuse);
+        // the receiver's CRC then fails.
+        for (std::size_t b = 1; b < packet.bytes.size(); ++b) {
+          for (int bit = 0; bit < 8; ++bit) {
+            if (faultNoise_.uniform() < faults_[i].value) {
+              packet.bytes[b] = static_cast<uint8_t>(packet.bytes[b] ^ (1U << bit));
+              packet.crcOk = false;
+            }
+          }
+        }
+      }
+    }
+    if (!isLost) {
+      kept.push_back(std::move(packet));
+    }
+  }
+  return kept;
+}
 
 double World::rssiToRelayDbm(uint16_t rna) const {
   const PipeNetwork& net = scenario_.network;
@@ -393,7 +513,7 @@ GroundTruth World::groundTruth() const {
   }
   g.dragN = plant_.dragN();
   g.batteryStateOfCharge = battery_.stateOfCharge();
-  g.batteryVoltageV = battery_.terminalVoltageV();
+  g.batteryVoltageV = busVoltageV();
   g.batteryCurrentA = battery_.lastCurrentA();
   g.chargeUsedMah = battery_.chargeDrawnMah();
   g.energyUsedJ = battery_.energyDrawnJ();

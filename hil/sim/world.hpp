@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hil/sim/battery.hpp"
+#include "hil/sim/faults.hpp"
 #include "hil/sim/noise.hpp"
 #include "hil/sim/pipe_network.hpp"
 #include "hil/sim/plant.hpp"
@@ -131,6 +132,16 @@ class World {
   static RadioEndpoint advertiser(uint16_t rna) { return {RadioRole::Aat, rna}; }
   static RadioEndpoint exchanger(uint16_t rna) { return {RadioRole::Det, rna}; }
 
+  /// Adds a fault (hil/sim/faults.hpp) to those of the scenario; it starts at its atS or when
+  /// the robot first reaches its atRouteM, as if it had been in the file. Returns its index.
+  std::size_t addFault(const FaultSpec& fault);
+  /// The faults, the scenario's first.
+  const std::vector<FaultSpec>& faults() const { return faults_; }
+  /// True while fault `index` acts (false for an index out of range).
+  bool isFaultActive(std::size_t index) const;
+  /// When fault `index` began, s of simulated time; nullopt before it has begun.
+  std::optional<double> faultStartS(std::size_t index) const;
+
   GroundTruth groundTruth() const;
   /// The robot's distance along the route from its start, m (GroundTruth's, without the copy).
   double routeDistanceM() const { return routeDistanceM_; }
@@ -149,6 +160,11 @@ class World {
   void leaveLeg(bool forward);
   void updateTurn();
   void updateStops();
+  void updateFaults();
+  ImuSample readImuModel();
+  bool isActive(FaultKind kind, int wheel = -1) const;
+  /// The battery's terminal voltage less any active sag (what the motors and the ADC see).
+  double busVoltageV() const;
 
   Scenario scenario_;
   double stepS_;
@@ -173,6 +189,16 @@ class World {
   PlantEnvironment environment_;
   Eigen::Matrix3d pipeFrame_ = Eigen::Matrix3d::Identity();
   std::array<double, kWheels> slipDistanceM_{};
+  std::vector<FaultSpec> faults_;
+  std::vector<std::optional<double>> faultStartS_;
+  NoiseSource faultNoise_;
+  ImuSample lastImu_{};
+  bool hasLastImu_ = false;
+  // The encoder counts as reported: they follow the wheels' counts step by step except while a
+  // fault holds or reverses them, and never jump when one ends (a jump would be an edge storm).
+  mutable std::array<int32_t, kWheels> reportedCounts_{};
+  mutable std::array<int32_t, kWheels> trueCounts_{};
+  mutable bool hasEncoderCounts_ = false;
   std::vector<TurnRecord> turns_;
   int activeTurn_ = -1;
   std::vector<StopEvent> stops_;

@@ -3,7 +3,7 @@
 # SPDX-License-Identifier: Apache-2.0
 pipenav_add_gtest(hil_sim_test
   SOURCES gear_motor_test.cpp flow_test.cpp plant_test.cpp radio_channel_test.cpp
-          battery_test.cpp scenario_test.cpp strict_input_test.cpp world_test.cpp turn_test.cpp
+          battery_test.cpp scenario_test.cpp strict_input_test.cpp faults_test.cpp world_test.cpp turn_test.cpp
           sensors_test.cpp
   LIBRARIES pipenav_world)
 target_compile_definitions(hil_sim_test PRIVATE
