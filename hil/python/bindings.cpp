@@ -234,6 +234,66 @@ void bindWorldEnums(py::module_& m) {
       .value("TooLong", sim::TransmitStatus::TooLong)
       .value("UnknownEndpoint", sim::TransmitStatus::UnknownEndpoint)
       .value("Busy", sim::TransmitStatus::Busy);
+  py::enum_<sim::FaultKind>(m, "FaultKind", "A fault the world injects (hil/sim/faults.hpp).")
+      .value("ImuStuck", sim::FaultKind::ImuStuck)
+      .value("ImuBias", sim::FaultKind::ImuBias)
+      .value("EncoderStuck", sim::FaultKind::EncoderStuck)
+      .value("EncoderReversed", sim::FaultKind::EncoderReversed)
+      .value("BatterySag", sim::FaultKind::BatterySag)
+      .value("RadioLoss", sim::FaultKind::RadioLoss)
+      .value("RadioCorruption", sim::FaultKind::RadioCorruption);
+}
+
+// A fault from add_fault()'s arguments, checked as the scenario loader checks `faults:`.
+sim::FaultSpec faultFromArguments(sim::FaultKind kind, std::optional<double> atS,
+                                  std::optional<double> atRouteM, std::optional<double> durationS,
+                                  int wheel, const std::string& axis, double value) {
+  auto finiteIn = [](const char* name, double v, double lo, double hi) {
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      throw py::value_error(std::string(name) + " must be in [" + std::to_string(lo) + ", " +
+                            std::to_string(hi) + "], not " + std::to_string(v));
+    }
+  };
+  if (atS.has_value() == atRouteM.has_value()) {
+    throw py::value_error("give at_s or at_route_m (one of them)");
+  }
+  sim::FaultSpec fault;
+  fault.kind = kind;
+  if (atS) {
+    finiteIn("at_s", *atS, 0.0, 86400.0);
+    fault.atS = atS;
+  } else {
+    finiteIn("at_route_m", *atRouteM, 0.0, 100000.0);
+    fault.atRouteM = atRouteM;
+  }
+  if (durationS) {
+    finiteIn("duration_s", *durationS, 0.001, 86400.0);
+    fault.durationS = durationS;
+  }
+  if (wheel < 0 || wheel >= sim::kWheels) {
+    throw py::index_error("wheel " + std::to_string(wheel) + " is not 0..2");
+  }
+  fault.wheel = wheel;
+  if (axis != "x" && axis != "y" && axis != "z") {
+    throw py::value_error("axis must be 'x', 'y' or 'z', not '" + axis + "'");
+  }
+  fault.axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+  switch (kind) {
+    case sim::FaultKind::ImuBias:
+      finiteIn("value (gyro bias, deg/s)", value, -250.0, 250.0);
+      break;
+    case sim::FaultKind::BatterySag:
+      finiteIn("value (sag, V)", value, 0.0, 60.0);
+      break;
+    case sim::FaultKind::RadioLoss:
+    case sim::FaultKind::RadioCorruption:
+      finiteIn("value (probability)", value, 0.0, 1.0);
+      break;
+    default:
+      break;
+  }
+  fault.value = value;
+  return fault;
 }
 
 void bindWorldRecords(py::module_& m) {
@@ -499,6 +559,32 @@ void bindWorld(py::module_& m) {
       .def_static("robot_radio", &World::robotRadio, "The robot's transceiver.")
       .def_static("advertiser", &World::advertiser, "rna"_a, "Relay node `rna`'s AAT.")
       .def_static("exchanger", &World::exchanger, "rna"_a, "Relay node `rna`'s DET.")
+      .def(
+          "add_fault",
+          [](World& w, sim::FaultKind kind, std::optional<double> atS,
+             std::optional<double> atRouteM, std::optional<double> durationS, int wheel,
+             const std::string& axis, double value) {
+            return w.addFault(
+                faultFromArguments(kind, atS, atRouteM, durationS, wheel, axis, value));
+          },
+          "kind"_a, "at_s"_a = py::none(), "at_route_m"_a = py::none(), "duration_s"_a = py::none(),
+          "wheel"_a = 0, "axis"_a = "z", "value"_a = 0.0,
+          "Adds a fault (FaultKind) from at_s or from when the robot reaches at_route_m, for "
+          "duration_s (None: to the end); wheel for encoder faults, axis and value (deg/s) for "
+          "ImuBias, value in V for BatterySag, a probability for RadioLoss/RadioCorruption. "
+          "Returns its index. Bad values raise ValueError (IndexError for the wheel).")
+      .def("is_fault_active", &World::isFaultActive, "index"_a,
+           "True while fault `index` acts (the scenario's faults first).")
+      .def_property_readonly(
+          "fault_kinds",
+          [](const World& w) {
+            std::vector<sim::FaultKind> kinds;
+            for (const sim::FaultSpec& f : w.faults()) {
+              kinds.push_back(f.kind);
+            }
+            return kinds;
+          },
+          "The kinds of the world's faults, by index.")
       .def("ground_truth", &World::groundTruth, "Everything true about the world now.")
       .def("mission_map", &World::missionMap, "MissionEntry list along the route.");
 }

@@ -1,5 +1,6 @@
 # tests/unit/hil/python/test_strict_inputs.py — bad input through pipenav_hil raises the documented
-# exception types (hil/python/README.md, "Errors"), never a crash or a poisoned world.
+# exception types (hil/python/README.md, "Errors"), never a crash or a poisoned world; faults
+# added through the module.
 # SPDX-License-Identifier: Apache-2.0
 """Strict inputs of the pipenav_hil world bindings."""
 import math
@@ -78,3 +79,30 @@ def test_invalid_utf8_and_directories_raise_scenario_error(
     with pytest.raises(hil.ScenarioError, match="is a directory") as caught:
         hil.load_scenario(str(scenarios_dir))
     assert caught.value.field == "(file)" and caught.value.line == 0
+
+
+def test_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
+    """add_fault() acts as a scenario's faults: list; bad arguments raise documented types."""
+    world = hil.World(straight, 1)
+    index = world.add_fault(hil.FaultKind.EncoderStuck, at_s=0.2, duration_s=0.5, wheel=1)
+    assert index == 0 and world.fault_kinds == [hil.FaultKind.EncoderStuck]
+    world.set_motor_duties([0.6, 0.6, 0.6])
+    world.run(200)
+    assert world.is_fault_active(0)
+    held = world.read_encoders()
+    world.run(300)
+    now = world.read_encoders()
+    assert now[1] == held[1] and now[0] > held[0] + 500
+    world.run(250)  # the fault ran from 0.2 s to 0.7 s
+    assert not world.is_fault_active(0)
+    assert not world.is_fault_active(5)
+    with pytest.raises(ValueError, match="at_s or at_route_m"):
+        world.add_fault(hil.FaultKind.ImuStuck)
+    with pytest.raises(ValueError, match="probability"):
+        world.add_fault(hil.FaultKind.RadioLoss, at_s=0, value=1.5)
+    with pytest.raises(ValueError, match="at_s must be in"):
+        world.add_fault(hil.FaultKind.ImuStuck, at_s=math.nan)
+    with pytest.raises(IndexError):
+        world.add_fault(hil.FaultKind.EncoderReversed, at_s=0, wheel=3)
+    with pytest.raises(TypeError):
+        world.add_fault("imuStuck", at_s=0)
