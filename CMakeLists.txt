@@ -6,6 +6,8 @@ project(pipenav VERSION 0.1.0 LANGUAGES C CXX ASM)
 set(PIPENAV_TARGET "host" CACHE STRING
     "What this build tree makes: robot, robot_hil, relay, native or host")
 set_property(CACHE PIPENAV_TARGET PROPERTY STRINGS robot robot_hil relay native host)
+# The fuzz preset: host build with clang's libFuzzer and sanitizers (tests/fuzz, docs/fuzzing.md).
+option(PIPENAV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 if(PIPENAV_TARGET MATCHES "^(robot|robot_hil|relay)$")
   if(NOT CMAKE_SYSTEM_PROCESSOR STREQUAL "avr")

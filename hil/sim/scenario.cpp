@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "hil/sim/plant.hpp"
 #include "hil/sim/yaml_fields.hpp"
 
 namespace hil::sim {
@@ -38,21 +39,26 @@ constexpr double kTurnRadiusStepDiameters = 0.125;
 constexpr double kMinTurnRadiusDiameters = 0.5;
 constexpr double kMaxTurnRadiusDiameters = 63 * kTurnRadiusStepDiameters;
 
-// Refuses keys other than `allowed` in a mapping: a misspelt optional field would otherwise be
-// ignored silently and change what a run measures.
+// Refuses keys other than `allowed` in a mapping at once (before the reads that would fail on
+// a missing field), with a did-you-mean: a misspelt optional field would otherwise be ignored
+// silently and change what a run measures. Mappings without such a list get the same check
+// after the load (YamlFields::requireAllKeysRead).
 void requireKnownKeys(const YamlFields& f, const YAML::Node& map, const std::string& path,
                       std::initializer_list<const char*> allowed) {
+  const std::set<std::string> names(allowed.begin(), allowed.end());
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string key = it->first.Scalar();
-    bool known = false;
+    if (names.count(key) != 0) {
+      continue;
+    }
     std::string list;
     for (const char* name : allowed) {
-      known = known || key == name;
       list += (list.empty() ? "" : ", ") + std::string(name);
     }
-    if (!known) {
-      f.fail(it->first, map, YamlFields::join(path, key), "unknown field (expected " + list + ")");
-    }
+    const std::string near = YamlFields::closest(key, names);
+    f.fail(it->first, map, YamlFields::join(path, key),
+           "unknown field" + (near.empty() ? std::string() : "; did you mean '" + near + "'?") +
+               " (expected " + list + ")");
   }
 }
 
@@ -356,6 +362,62 @@ std::string directoryOf(const std::string& path) {
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
 }
 
+FaultSpec readFault(const YamlFields& f, const YAML::Node& node, const std::string& path,
+                    double routeLengthM) {
+  f.requireMap(node, path);
+  FaultSpec fault;
+  fault.line = node.Mark().line + 1;
+  const std::string name = f.text(node, path, "kind");
+  const std::optional<FaultKind> kind = faultKindNamed(name);
+  if (!kind) {
+    f.fail(node["kind"], node, YamlFields::join(path, "kind"),
+           "expected imuStuck, imuBias, encoderStuck, encoderReversed, batterySag, radioLoss or "
+           "radioCorruption, not '" +
+               name + "'");
+  }
+  fault.kind = *kind;
+  if (f.has(node, "atRouteM")) {
+    if (f.has(node, "atS")) {
+      f.fail(node["atRouteM"], node, YamlFields::join(path, "atRouteM"),
+             "give atS or atRouteM, not both");
+    }
+    fault.atRouteM = f.number(node, path, "atRouteM", 0.0, routeLengthM);
+  } else {
+    fault.atS = f.number(node, path, "atS", 0.0, kMaxScheduleS);
+  }
+  if (f.has(node, "durationS")) {
+    fault.durationS = f.number(node, path, "durationS", 0.001, kMaxScheduleS);
+  }
+  switch (fault.kind) {
+    case FaultKind::ImuStuck:
+      break;
+    case FaultKind::ImuBias: {
+      fault.value = f.number(node, path, "gyroBiasDegps", -250.0, 250.0);
+      const std::string axis = f.text(node, path, "axis");
+      fault.axis = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+      if (fault.axis < 0) {
+        f.fail(node["axis"], node, YamlFields::join(path, "axis"),
+               "expected x, y or z, not '" + axis + "'");
+      }
+      break;
+    }
+    case FaultKind::EncoderStuck:
+    case FaultKind::EncoderReversed:
+      fault.wheel = static_cast<int>(f.integer(node, path, "wheel", 0, kWheels - 1));
+      break;
+    case FaultKind::BatterySag:
+      fault.value = f.number(node, path, "sagV", 0.0, 60.0);
+      break;
+    case FaultKind::RadioLoss:
+      fault.value = f.number(node, path, "lossRate", 0.0, 1.0);
+      break;
+    case FaultKind::RadioCorruption:
+      fault.value = f.number(node, path, "bitErrorRate", 0.0, 1.0);
+      break;
+  }
+  return fault;
+}
+
 Scenario readScenario(const YamlFields& f, const YAML::Node& root, const std::string& baseDir) {
   f.requireMap(root, "");
   Scenario sc;
@@ -477,6 +539,16 @@ Scenario readScenario(const YamlFields& f, const YAML::Node& root, const std::st
   if (f.has(root, "control")) {
     sc.control = readControl(f, root);
   }
+
+  // Faults the world injects (hil/sim/faults.hpp).
+  if (f.has(root, "faults")) {
+    const YAML::Node faults = root["faults"];
+    f.requireSequence(faults, "faults");
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+      sc.faults.push_back(
+          readFault(f, faults[i], YamlFields::index("faults", i), sc.network.routeLengthM()));
+    }
+  }
   return sc;
 }
 
@@ -484,20 +556,17 @@ LoadResult<Scenario> loadFrom(const std::string& name, const std::string& baseDi
                               const std::string* text) {
   const YamlFields f(name);
   try {
-    YAML::Node root;
-    try {
-      root = text ? YAML::Load(*text) : YAML::LoadFile(name);
-    } catch (const YAML::BadFile&) {
-      throw ConfigError(name, 0, 0, "(file)", "cannot open the file");
-    } catch (const YAML::ParserException& e) {
-      throw ConfigError(name, e.mark.line + 1, e.mark.column + 1, "(syntax)", e.msg);
-    }
-    return LoadResult<Scenario>::success(readScenario(f, root, baseDir));
+    const YAML::Node root = f.loadDocument(text);
+    Scenario scenario = readScenario(f, root, baseDir);
+    f.requireAllKeysRead(root);
+    return LoadResult<Scenario>::success(std::move(scenario));
   } catch (const ConfigError& e) {
     return LoadResult<Scenario>::failure(e);
   } catch (const YAML::Exception& e) {
     return LoadResult<Scenario>::failure(
         ConfigError(name, e.mark.line + 1, e.mark.column + 1, "(yaml)", e.msg));
+  } catch (const std::exception& e) {  // e.g. std::ios_failure, std::bad_alloc
+    return LoadResult<Scenario>::failure(ConfigError(name, 0, 0, "(file)", e.what()));
   }
 }
 
