@@ -19,7 +19,8 @@ set_target_properties(pipenav_world pipenav_link PROPERTIES POSITION_INDEPENDENT
 pybind11_add_module(pipenav_hil NO_EXTRAS bindings.cpp rig_session.cpp
                     ${CMAKE_SOURCE_DIR}/hil/sil/world_link.cpp
                     ${CMAKE_SOURCE_DIR}/hil/sil/minimal_advertiser.cpp
-                    ${CMAKE_SOURCE_DIR}/hil/sil/control_metrics.cpp)
+                    ${CMAKE_SOURCE_DIR}/hil/sil/control_metrics.cpp
+                    ${CMAKE_SOURCE_DIR}/hil/sil/report.cpp)
 target_compile_features(pipenav_hil PRIVATE cxx_std_17)
 target_link_libraries(pipenav_hil PRIVATE pipenav_warnings)
 target_include_directories(pipenav_hil PRIVATE ${CMAKE_SOURCE_DIR})

@@ -15,6 +15,7 @@
 
 #include "hil/sil/control_metrics.hpp"
 #include "hil/sil/minimal_advertiser.hpp"
+#include "hil/sil/report.hpp"
 #include "hil/sil/world_link.hpp"
 #include "hil/sim/scenario.hpp"
 #include "hil/sim/world.hpp"
@@ -28,31 +29,8 @@ namespace {
 namespace sim = hil::sim;
 namespace protocol = hil::protocol;
 
-std::string jsonString(const std::string& text) {
-  std::ostringstream out;
-  out << '"';
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out << '\\' << c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c)
-          << std::dec;
-    } else {
-      out << c;
-    }
-  }
-  out << '"';
-  return out.str();
-}
-
-std::string jsonNumber(const std::optional<double>& value) {
-  if (!value || !std::isfinite(*value)) {
-    return "null";
-  }
-  std::ostringstream out;
-  out << std::setprecision(10) << *value;
-  return out.str();
-}
+using hil::sil::jsonNumber;
+using hil::sil::jsonString;
 
 py::bytes dataOf(const protocol::Frame& frame) {
   return py::bytes(reinterpret_cast<const char*>(frame.data), frame.dlc);
@@ -149,6 +127,10 @@ class RigSession {
     return {link_.motorDuties()[0], link_.motorDuties()[1], link_.motorDuties()[2]};
   }
   bool jammed() const { return world_.groundTruth().jammed; }
+  /// The SIL runner's verdict on the fittings entered (hil/sil/report.hpp).
+  std::vector<std::string> fittingFailures() const {
+    return hil::sil::fittingFailures(world_.groundTruth());
+  }
   /// (time_s, route_distance_m, speed_mps, psi_deg, phi_deg) now, for the plots.
   py::tuple truthSample() const {
     const sim::GroundTruth truth = world_.groundTruth();
@@ -281,6 +263,8 @@ void bindRigSession(py::module_& m) {
       .def("counters", &RigSession::counters)
       .def_property_readonly("motor_duties", &RigSession::motorDuties)
       .def_property_readonly("jammed", &RigSession::jammed)
+      .def("fitting_failures", &RigSession::fittingFailures,
+           "One failure text per fitting the robot entered and did not pass, as pipenav-sil's")
       .def("truth_sample", &RigSession::truthSample,
            "(time_s, route_distance_m, speed_mps, psi_deg, phi_deg) of the world now")
       .def_property_readonly("time_s", &RigSession::timeS)

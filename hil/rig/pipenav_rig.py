@@ -491,6 +491,7 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
         failures.append("protocol errors on the link")
     if session.jammed:
         failures.append("the robot jammed")
+    failures.extend(session.fitting_failures())
     if after_cut is not None:
         failures.append(f"the link was cut at {after_cut['cut_at_ms']} ms (fault injection)")
         if after_cut["motors_off_after_ms"] is None:

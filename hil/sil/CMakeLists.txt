@@ -2,6 +2,7 @@
 # lock-step.
 # SPDX-License-Identifier: Apache-2.0
 add_executable(pipenav-sil sil_main.cpp world_link.cpp minimal_advertiser.cpp control_metrics.cpp
+               report.cpp
                ${CMAKE_SOURCE_DIR}/apps/robot/main.cpp)
 target_compile_features(pipenav-sil PRIVATE cxx_std_17)
 target_link_libraries(pipenav-sil PRIVATE pipenav_warnings)

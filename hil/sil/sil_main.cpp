@@ -26,6 +26,7 @@
 #include "board.hpp"  // boards/native
 #include "hil/sil/control_metrics.hpp"
 #include "hil/sil/minimal_advertiser.hpp"
+#include "hil/sil/report.hpp"
 #include "hil/sil/world_link.hpp"
 #include "hil/sim/scenario.hpp"
 #include "hil/sim/world.hpp"
@@ -249,74 +250,8 @@ void lockStep() {
   }
 }
 
-// Length of the valid UTF-8 sequence at text[i], or 0 (overlong forms, surrogates, > U+10FFFF).
-std::size_t utf8Length(const std::string& text, std::size_t i) {
-  const auto at = [&](std::size_t k) {
-    return k < text.size() ? static_cast<unsigned char>(text[k]) : 0U;
-  };
-  const unsigned lead = at(i);
-  std::size_t length = 0;
-  unsigned low = 0x80U;
-  unsigned high = 0xBFU;
-  if (lead < 0x80U) {
-    return 1;
-  } else if (lead >= 0xC2U && lead <= 0xDFU) {
-    length = 2;
-  } else if (lead >= 0xE0U && lead <= 0xEFU) {
-    length = 3;
-    low = lead == 0xE0U ? 0xA0U : 0x80U;
-    high = lead == 0xEDU ? 0x9FU : 0xBFU;
-  } else if (lead >= 0xF0U && lead <= 0xF4U) {
-    length = 4;
-    low = lead == 0xF0U ? 0x90U : 0x80U;
-    high = lead == 0xF4U ? 0x8FU : 0xBFU;
-  } else {
-    return 0;
-  }
-  for (std::size_t k = 1; k < length; ++k) {
-    const unsigned byte = at(i + k);
-    if (byte < (k == 1 ? low : 0x80U) || byte > (k == 1 ? high : 0xBFU)) {
-      return 0;
-    }
-  }
-  return length;
-}
-
-// A JSON string of `text`, valid whatever the bytes: control characters escaped, a byte that is
-// not part of valid UTF-8 (a file name from the command line can be anything) as U+FFFD.
-std::string jsonString(const std::string& text) {
-  std::ostringstream out;
-  out << '"';
-  for (std::size_t i = 0; i < text.size();) {
-    const char c = text[i];
-    const std::size_t length = utf8Length(text, i);
-    if (length == 0) {
-      out << "\\ufffd";
-      ++i;
-      continue;
-    }
-    if (c == '"' || c == '\\') {
-      out << '\\' << c;
-    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
-      out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c)
-          << std::dec;
-    } else {
-      out.write(text.data() + i, static_cast<std::streamsize>(length));
-    }
-    i += length;
-  }
-  out << '"';
-  return out.str();
-}
-
-std::string jsonNumber(const std::optional<double>& value) {
-  if (!value || !std::isfinite(*value)) {
-    return "null";
-  }
-  std::ostringstream out;
-  out << std::setprecision(10) << *value;
-  return out.str();
-}
+using hil::sil::jsonNumber;
+using hil::sil::jsonString;
 
 // The "control" section: the schedule as sent, the evaluated window and the metrics
 // (docs/sil.md, "Control metrics"); metrics are null without an evaluated command.
@@ -559,20 +494,8 @@ int main(int argc, char** argv) {
     failures.push_back("the robot jammed");
   }
   // A run passes only when the robot got through every fitting it entered.
-  for (const sim::TurnRecord& turn : truth.turns) {
-    if (turn.outcome == sim::TurnOutcome::Succeeded) {
-      continue;
-    }
-    std::ostringstream failure;
-    failure << "fitting " << turn.fittingId << " (" << sim::toString(turn.configuration) << "): ";
-    if (turn.outcome == sim::TurnOutcome::InProgress) {
-      failure << "the robot was still inside when the run ended";
-    } else {
-      failure << sim::toString(turn.outcome) << ", rotation error " << std::setprecision(3)
-              << (turn.rotationAchievedRad - turn.targetRotationRad) * 180.0 / M_PI
-              << " deg, largest tilt " << turn.maxTiltRad * 180.0 / M_PI << " deg";
-    }
-    failures.push_back(failure.str());
+  for (const std::string& failure : hil::sil::fittingFailures(truth)) {
+    failures.push_back(failure);
   }
   const std::string json = report(options, scenario, seed, wallS, failures);
   if (!options.jsonPath.empty()) {

@@ -79,8 +79,13 @@ std::pair<int, int> placeOf(const std::string& text, std::size_t offset) {
   return {line, column};
 }
 
-// Length of the valid UTF-8 sequence at `i`, or 0 if the bytes there are not one (overlong
-// forms, surrogates and code points above U+10FFFF are invalid too).
+std::string hexByte(unsigned char byte) {
+  static const char* const kDigits = "0123456789ABCDEF";
+  return std::string("0x") + kDigits[byte >> 4U] + kDigits[byte & 0xFU];
+}
+
+}  // namespace
+
 std::size_t utf8SequenceLength(const std::string& text, std::size_t i) {
   const auto at = [&](std::size_t k) {
     return k < text.size() ? static_cast<unsigned char>(text[k]) : 0U;
@@ -113,13 +118,6 @@ std::size_t utf8SequenceLength(const std::string& text, std::size_t i) {
   }
   return length;
 }
-
-std::string hexByte(unsigned char byte) {
-  static const char* const kDigits = "0123456789ABCDEF";
-  return std::string("0x") + kDigits[byte >> 4U] + kDigits[byte & 0xFU];
-}
-
-}  // namespace
 
 std::string YamlFields::closest(const std::string& key, const std::set<std::string>& candidates) {
   std::string best;

@@ -14,6 +14,10 @@
 
 namespace hil::sim {
 
+/// Length of the valid UTF-8 sequence at text[i] (1..4), or 0 if the bytes there are not one
+/// (overlong forms, surrogates and code points above U+10FFFF are invalid too).
+std::size_t utf8SequenceLength(const std::string& text, std::size_t i);
+
 /// Reads fields of one YAML file. Every failure throws ConfigError; the public loaders catch it.
 ///
 /// Strictness: loadDocument() refuses a file that is not text (NUL bytes, invalid UTF-8) and any

@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 
 from conftest import BUILD, ROOT
+from fitting_cases import FittingCase
 
 HIL = ROOT / "hil" / "pipenav-hil"
 SIL = BUILD / "host" / "hil" / "sil" / "pipenav-sil"
@@ -186,6 +187,17 @@ def test_a_cut_link_cuts_the_motors_within_the_watchdog(tmp_path: Path) -> None:
     # kLinkLossMs = 50 of the firmware's simulated time after the last TimeSync.
     assert cut["motors_off_after_ms"] is not None and 0 < cut["motors_off_after_ms"] <= 50, cut
     assert any("cut at 3500 ms" in f for f in report["failures"])
+
+
+def test_a_failed_fitting_fails_the_run_as_in_the_sil(tmp_path: Path) -> None:
+    # The same verdict as pipenav-sil's (hil/sil/report.cpp): a dry 9-in tee passed straight by
+    # jams the robot (docs/control.md, "Over seeds").
+    scenario = FittingCase("tee", 9, False, "left", into_branch=False).write(tmp_path)
+    done, report = run_hil(tmp_path, "--target", "native", scenario=scenario, timeout=300)
+    assert done.returncode == 1, done.stderr
+    assert report["result"] == "fail"
+    assert any(f.startswith("fitting f1 (teeRun): jammed") for f in report["failures"]), \
+        report["failures"]
 
 
 def test_dropped_delayed_and_duplicated_frames_leave_the_run_going(tmp_path: Path) -> None:
