@@ -6,10 +6,8 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
-#include <iomanip>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,9 +26,6 @@ namespace {
 
 namespace sim = hil::sim;
 namespace protocol = hil::protocol;
-
-using hil::sil::jsonNumber;
-using hil::sil::jsonString;
 
 py::bytes dataOf(const protocol::Frame& frame) {
   return py::bytes(reinterpret_cast<const char*>(frame.data), frame.dlc);
@@ -67,6 +62,10 @@ class RigSession {
   py::list frames(uint32_t nowMs) {
     out_.clear();
     link_.sensorFrames(nowMs, out_);
+    // The evaluated command's interval ends with the next command, whenever it goes.
+    sil::endEvaluatedInterval(metrics_ ? &*metrics_ : nullptr,
+                              scenario_.control ? &*scenario_.control : nullptr,
+                              link_.controlCommandSentMs());
     py::list result;
     for (const protocol::Frame& f : out_) {
       result.append(py::make_tuple(f.id, dataOf(f)));
@@ -146,88 +145,11 @@ class RigSession {
   /// same keys and meanings), as one JSON object text: {"ground_truth": ..., "control": ...}.
   std::string sections() const {
     const sim::GroundTruth truth = world_.groundTruth();
-    std::ostringstream j;
-    j << std::setprecision(10);
-    j << "{\"ground_truth\": {";
-    j << "\"route_distance_m\": " << truth.position.routeDistanceM;
-    j << ", \"position\": {\"leg\": " << truth.position.leg
-      << ", \"id\": " << jsonString(truth.position.id)
-      << ", \"offset_m\": " << truth.position.offsetM << "}";
-    j << ", \"speed_mps\": " << truth.speedMps;
-    j << ", \"psi_deg\": " << truth.psiRad * 180.0 / M_PI;
-    j << ", \"phi_deg\": " << truth.phiRad * 180.0 / M_PI;
-    j << ", \"energy_used_j\": " << truth.energyUsedJ;
-    j << ", \"charge_used_mah\": " << truth.chargeUsedMah;
-    j << ", \"battery_v\": " << truth.batteryVoltageV;
-    j << ", \"battery_soc\": " << truth.batteryStateOfCharge;
-    j << ", \"jammed\": " << (truth.jammed ? "true" : "false");
-    j << ", \"at_route_end\": " << (truth.atRouteEnd ? "true" : "false");
-    j << ", \"turns\": [";
-    for (std::size_t i = 0; i < truth.turns.size(); ++i) {
-      const sim::TurnRecord& t = truth.turns[i];
-      j << (i ? ", " : "") << "{\"fitting\": " << jsonString(t.fittingId)
-        << ", \"outcome\": " << jsonString(sim::toString(t.outcome))
-        << ", \"target_deg\": " << t.targetRotationRad * 180.0 / M_PI
-        << ", \"achieved_deg\": " << t.rotationAchievedRad * 180.0 / M_PI << "}";
-    }
-    j << "], \"stops\": [";
-    for (std::size_t i = 0; i < truth.stops.size(); ++i) {
-      const sim::StopEvent& s = truth.stops[i];
-      j << (i ? ", " : "") << "{\"time_s\": " << s.timeS
-        << ", \"route_distance_m\": " << s.position.routeDistanceM << "}";
-    }
-    j << "]}, \"control\": {\"commands\": [";
     const sim::ControlSpec* control = scenario_.control ? &*scenario_.control : nullptr;
-    const std::vector<uint32_t>& sentMs = link_.controlCommandSentMs();
-    for (std::size_t i = 0; control != nullptr && i < control->commands.size(); ++i) {
-      const sim::ScheduledCommand& c = control->commands[i];
-      j << (i ? ", " : "")
-        << "{\"at_s\": " << (c.atRouteM ? std::string("null") : jsonNumber(c.atS))
-        << ", \"at_route_m\": " << (c.atRouteM ? jsonNumber(*c.atRouteM) : std::string("null"))
-        << ", \"phase\": " << jsonString(toString(c.phase))
-        << ", \"speed_mps\": " << (c.phase == sim::ControlPhase::TrackSpeed ? c.speedMps : 0.0)
-        << ", \"turn_angle_deg\": " << c.turnAngleDeg
-        << ", \"turn_azimuth_deg\": " << c.turnAzimuthDeg
-        << ", \"pipe_diameter_in\": " << c.pipeDiameterIn
-        << ", \"turn_radius_diameters\": " << c.turnRadiusDiameters << ", \"sent_at_s\": "
-        << (i < sentMs.size() ? jsonNumber(sentMs[i] / 1000.0) : std::string("null")) << "}";
-    }
-    j << "]";
-    const bool hasWindow = metrics_.has_value();
-    const sil::MetricResult m = hasWindow ? metrics_->result() : sil::MetricResult{};
-    if (hasWindow) {
-      const sil::MetricWindow& w = metrics_->window();
-      j << ", \"evaluated_command\": " << control->evaluatedCommand;
-      j << ", \"speed_setpoint_mps\": " << w.speedSetpointMps;
-      j << ", \"window\": {\"command_at_s\": " << w.commandAtS
-        << ", \"interval_end_s\": " << w.intervalEndS
-        << ", \"steady_state_from_s\": " << w.steadyFromS
-        << ", \"steady_state_to_s\": " << w.steadyToS
-        << ", \"steady_state_samples\": " << m.steadySamples << "}";
-      j << ", \"speed_band_mps\": " << w.speedBandMps;
-      j << ", \"attitude_band_deg\": " << w.attitudeBandDeg;
-    } else {
-      j << ", \"evaluated_command\": null, \"speed_setpoint_mps\": null, \"window\": null"
-           ", \"speed_band_mps\": null, \"attitude_band_deg\": null";
-    }
-    j << ", \"speed_rms_error_mps\": " << jsonNumber(m.speedRmsErrorMps);
-    j << ", \"speed_settle_s\": " << jsonNumber(m.speedSettleS);
-    j << ", \"attitude_settle_s\": " << jsonNumber(m.attitudeSettleS);
-    j << ", \"phi_band_deg\": " << jsonNumber(m.phiBandDeg);
-    j << ", \"psi_band_deg\": " << jsonNumber(m.psiBandDeg);
-    j << ", \"turns\": [";
-    for (std::size_t i = 0; i < truth.turns.size(); ++i) {
-      const sim::TurnRecord& t = truth.turns[i];
-      const bool isOver = t.outcome != sim::TurnOutcome::InProgress;
-      j << (i ? ", " : "") << "{\"type\": " << jsonString(sim::toString(t.configuration))
-        << ", \"fitting\": " << jsonString(t.fittingId)
-        << ", \"outcome\": " << jsonString(sim::toString(t.outcome)) << ", \"rotation_error_deg\": "
-        << (t.rotationAchievedRad - t.targetRotationRad) * 180.0 / M_PI
-        << ", \"max_tilt_deg\": " << t.maxTiltRad * 180.0 / M_PI << ", \"duration_s\": "
-        << (isOver ? jsonNumber(t.endTimeS - t.entryTimeS) : std::string("null")) << "}";
-    }
-    j << "]}}";
-    return j.str();
+    return "{\"ground_truth\": " + sil::groundTruthJson(truth) + ", \"control\": " +
+           sil::controlJson(control, link_.controlCommandSentMs(), metrics_ ? &*metrics_ : nullptr,
+                            truth) +
+           "}";
   }
 
  private:

@@ -45,6 +45,107 @@ std::string jsonNumber(const std::optional<double>& value) {
   return out.str();
 }
 
+std::string groundTruthJson(const sim::GroundTruth& truth) {
+  std::ostringstream j;
+  j << std::setprecision(10);
+  j << "{\"route_distance_m\": " << truth.position.routeDistanceM;
+  j << ", \"position\": {\"leg\": " << truth.position.leg
+    << ", \"id\": " << jsonString(truth.position.id) << ", \"offset_m\": " << truth.position.offsetM
+    << "}";
+  j << ", \"speed_mps\": " << truth.speedMps;
+  j << ", \"psi_deg\": " << truth.psiRad * 180.0 / M_PI;
+  j << ", \"phi_deg\": " << truth.phiRad * 180.0 / M_PI;
+  j << ", \"energy_used_j\": " << truth.energyUsedJ;
+  j << ", \"charge_used_mah\": " << truth.chargeUsedMah;
+  j << ", \"battery_v\": " << truth.batteryVoltageV;
+  j << ", \"battery_soc\": " << truth.batteryStateOfCharge;
+  j << ", \"jammed\": " << (truth.jammed ? "true" : "false");
+  j << ", \"at_route_end\": " << (truth.atRouteEnd ? "true" : "false");
+  j << ", \"turns\": [";
+  for (std::size_t i = 0; i < truth.turns.size(); ++i) {
+    const sim::TurnRecord& t = truth.turns[i];
+    j << (i ? ", " : "") << "{\"fitting\": " << jsonString(t.fittingId)
+      << ", \"outcome\": " << jsonString(sim::toString(t.outcome))
+      << ", \"target_deg\": " << t.targetRotationRad * 180.0 / M_PI
+      << ", \"achieved_deg\": " << t.rotationAchievedRad * 180.0 / M_PI << "}";
+  }
+  j << "], \"stops\": [";
+  for (std::size_t i = 0; i < truth.stops.size(); ++i) {
+    const sim::StopEvent& stop = truth.stops[i];
+    j << (i ? ", " : "") << "{\"time_s\": " << stop.timeS
+      << ", \"route_distance_m\": " << stop.position.routeDistanceM << "}";
+  }
+  j << "]}";
+  return j.str();
+}
+
+std::string controlJson(const sim::ControlSpec* control, const std::vector<uint32_t>& sentMs,
+                        const ControlMetrics* metrics, const sim::GroundTruth& truth) {
+  std::ostringstream j;
+  j << std::setprecision(10);
+  j << "{\"commands\": [";
+  for (std::size_t i = 0; control != nullptr && i < control->commands.size(); ++i) {
+    const sim::ScheduledCommand& c = control->commands[i];
+    const bool hasSpeed =
+        c.phase == sim::ControlPhase::TrackSpeed || c.phase == sim::ControlPhase::Turn;
+    j << (i ? ", " : "") << "{\"at_s\": " << (c.atRouteM ? std::string("null") : jsonNumber(c.atS))
+      << ", \"at_route_m\": " << (c.atRouteM ? jsonNumber(*c.atRouteM) : std::string("null"))
+      << ", \"phase\": " << jsonString(toString(c.phase))
+      << ", \"speed_mps\": " << (hasSpeed ? c.speedMps : 0.0)
+      << ", \"turn_angle_deg\": " << c.turnAngleDeg
+      << ", \"turn_azimuth_deg\": " << c.turnAzimuthDeg
+      << ", \"pipe_diameter_in\": " << c.pipeDiameterIn
+      << ", \"turn_radius_diameters\": " << c.turnRadiusDiameters << ", \"sent_at_s\": "
+      << (i < sentMs.size() ? jsonNumber(sentMs[i] / 1000.0) : std::string("null")) << "}";
+  }
+  j << "]";
+  const MetricResult m = metrics != nullptr ? metrics->result() : MetricResult{};
+  if (metrics != nullptr) {
+    const MetricWindow& w = metrics->window();
+    j << ", \"evaluated_command\": " << control->evaluatedCommand;
+    j << ", \"speed_setpoint_mps\": " << w.speedSetpointMps;
+    j << ", \"window\": {\"command_at_s\": " << w.commandAtS
+      << ", \"interval_end_s\": " << w.intervalEndS
+      << ", \"steady_state_from_s\": " << w.steadyFromS
+      << ", \"steady_state_to_s\": " << w.steadyToS
+      << ", \"steady_state_samples\": " << m.steadySamples << "}";
+    j << ", \"speed_band_mps\": " << w.speedBandMps;
+    j << ", \"attitude_band_deg\": " << w.attitudeBandDeg;
+  } else {
+    j << ", \"evaluated_command\": null, \"speed_setpoint_mps\": null, \"window\": null"
+         ", \"speed_band_mps\": null, \"attitude_band_deg\": null";
+  }
+  j << ", \"speed_rms_error_mps\": " << jsonNumber(m.speedRmsErrorMps);
+  j << ", \"speed_settle_s\": " << jsonNumber(m.speedSettleS);
+  j << ", \"attitude_settle_s\": " << jsonNumber(m.attitudeSettleS);
+  j << ", \"phi_band_deg\": " << jsonNumber(m.phiBandDeg);
+  j << ", \"psi_band_deg\": " << jsonNumber(m.psiBandDeg);
+  j << ", \"turns\": [";
+  for (std::size_t i = 0; i < truth.turns.size(); ++i) {
+    const sim::TurnRecord& t = truth.turns[i];
+    const bool isOver = t.outcome != sim::TurnOutcome::InProgress;
+    j << (i ? ", " : "") << "{\"type\": " << jsonString(sim::toString(t.configuration))
+      << ", \"fitting\": " << jsonString(t.fittingId)
+      << ", \"outcome\": " << jsonString(sim::toString(t.outcome)) << ", \"rotation_error_deg\": "
+      << (t.rotationAchievedRad - t.targetRotationRad) * 180.0 / M_PI
+      << ", \"max_tilt_deg\": " << t.maxTiltRad * 180.0 / M_PI << ", \"duration_s\": "
+      << (isOver ? jsonNumber(t.endTimeS - t.entryTimeS) : std::string("null")) << "}";
+  }
+  j << "]}";
+  return j.str();
+}
+
+void endEvaluatedInterval(ControlMetrics* metrics, const sim::ControlSpec* control,
+                          const std::vector<uint32_t>& sentMs) {
+  if (metrics == nullptr || control == nullptr) {
+    return;
+  }
+  const std::size_t next = static_cast<std::size_t>(control->evaluatedCommand) + 1;
+  if (control->evaluatedCommand >= 0 && sentMs.size() > next) {
+    metrics->endInterval(sentMs[next] / 1000.0);
+  }
+}
+
 std::vector<std::string> fittingFailures(const sim::GroundTruth& truth) {
   std::vector<std::string> failures;
   for (const sim::TurnRecord& turn : truth.turns) {

@@ -1,6 +1,7 @@
 // hil/sil/report.hpp — the parts of a run's JSON report that the SIL runner (pipenav-sil) and the
 // HIL rig (hil/pipenav-hil through the Python module's RigSession) share, so that the two give
-// the same result for the same run: JSON text escaping and the verdict on the fittings passed.
+// the same result for the same run: JSON text escaping, the report's ground-truth and control
+// sections, the end of the evaluated command's interval and the verdict on the fittings passed.
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
@@ -8,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "hil/sil/control_metrics.hpp"
+#include "hil/sim/scenario.hpp"
 #include "hil/sim/world.hpp"
 
 namespace hil::sil {
@@ -19,6 +22,19 @@ std::string jsonString(const std::string& text);
 
 /// A number, or null when there is none or it is not finite.
 std::string jsonNumber(const std::optional<double>& value);
+
+/// The report's `ground_truth` object (docs/sil.md, "Report").
+std::string groundTruthJson(const sim::GroundTruth& truth);
+
+/// The report's `control` object: the schedule as sent (`sentMs`: when each command went), the
+/// evaluated window and its metrics (null without `metrics`), the fittings passed.
+std::string controlJson(const sim::ControlSpec* control, const std::vector<uint32_t>& sentMs,
+                        const ControlMetrics* metrics, const sim::GroundTruth& truth);
+
+/// Ends the evaluated command's interval once the command after it has been sent (called after
+/// each step's commands went out; also for a command placed by position).
+void endEvaluatedInterval(ControlMetrics* metrics, const sim::ControlSpec* control,
+                          const std::vector<uint32_t>& sentMs);
 
 /// One failure per fitting the robot entered and did not pass: every outcome but `succeeded`,
 /// and a fitting it was still inside when the run ended, e.g. "fitting tee1 (teeBranch):

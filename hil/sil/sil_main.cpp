@@ -240,11 +240,8 @@ void lockStep() {
   run.frames.clear();
   run.link->sensorFrames(nextMs, run.frames);
   // The evaluated command's interval ends with the next command, whenever it goes.
-  const std::vector<uint32_t>& sentMs = run.link->controlCommandSentMs();
-  if (run.metrics && static_cast<int>(sentMs.size()) > run.control->evaluatedCommand + 1) {
-    run.metrics->endInterval(sentMs[static_cast<std::size_t>(run.control->evaluatedCommand) + 1] /
-                             1000.0);
-  }
+  hil::sil::endEvaluatedInterval(run.metrics ? &*run.metrics : nullptr, run.control,
+                                 run.link->controlCommandSentMs());
   for (const protocol::Frame& frame : run.frames) {
     board::link::deliver(frame, nextMs);
   }
@@ -252,70 +249,6 @@ void lockStep() {
 
 using hil::sil::jsonNumber;
 using hil::sil::jsonString;
-
-// The "control" section: the schedule as sent, the evaluated window and the metrics
-// (docs/sil.md, "Control metrics"); metrics are null without an evaluated command.
-std::string controlReport(const sim::GroundTruth& truth) {
-  std::ostringstream j;
-  j << std::setprecision(10);
-  j << "  \"control\": {\n";
-  j << "    \"commands\": [";
-  const std::vector<uint32_t>& sentMs = run.link->controlCommandSentMs();
-  for (std::size_t i = 0; run.control != nullptr && i < run.control->commands.size(); ++i) {
-    const sim::ScheduledCommand& c = run.control->commands[i];
-    j << (i ? ", " : "") << "{\"at_s\": " << (c.atRouteM ? std::string("null") : jsonNumber(c.atS))
-      << ", \"at_route_m\": " << (c.atRouteM ? jsonNumber(*c.atRouteM) : std::string("null"))
-      << ", \"phase\": " << jsonString(toString(c.phase)) << ", \"speed_mps\": "
-      << (c.phase == sim::ControlPhase::TrackSpeed || c.phase == sim::ControlPhase::Turn
-              ? c.speedMps
-              : 0.0)
-      << ", \"turn_angle_deg\": " << c.turnAngleDeg
-      << ", \"turn_azimuth_deg\": " << c.turnAzimuthDeg
-      << ", \"pipe_diameter_in\": " << c.pipeDiameterIn
-      << ", \"turn_radius_diameters\": " << c.turnRadiusDiameters << ", \"sent_at_s\": "
-      << (i < sentMs.size() ? jsonNumber(sentMs[i] / 1000.0) : std::string("null")) << "}";
-  }
-  j << "],\n";
-  const bool hasWindow = run.metrics.has_value();
-  const hil::sil::MetricResult m = hasWindow ? run.metrics->result() : hil::sil::MetricResult{};
-  if (hasWindow) {
-    const hil::sil::MetricWindow& w = run.metrics->window();
-    j << "    \"evaluated_command\": " << run.control->evaluatedCommand << ",\n";
-    j << "    \"speed_setpoint_mps\": " << w.speedSetpointMps << ",\n";
-    j << "    \"window\": {\"command_at_s\": " << w.commandAtS
-      << ", \"interval_end_s\": " << w.intervalEndS
-      << ", \"steady_state_from_s\": " << w.steadyFromS
-      << ", \"steady_state_to_s\": " << w.steadyToS
-      << ", \"steady_state_samples\": " << m.steadySamples << "},\n";
-    j << "    \"speed_band_mps\": " << w.speedBandMps << ",\n";
-    j << "    \"attitude_band_deg\": " << w.attitudeBandDeg << ",\n";
-  } else {
-    j << "    \"evaluated_command\": null,\n";
-    j << "    \"speed_setpoint_mps\": null,\n";
-    j << "    \"window\": null,\n";
-    j << "    \"speed_band_mps\": null,\n";
-    j << "    \"attitude_band_deg\": null,\n";
-  }
-  j << "    \"speed_rms_error_mps\": " << jsonNumber(m.speedRmsErrorMps) << ",\n";
-  j << "    \"speed_settle_s\": " << jsonNumber(m.speedSettleS) << ",\n";
-  j << "    \"attitude_settle_s\": " << jsonNumber(m.attitudeSettleS) << ",\n";
-  j << "    \"phi_band_deg\": " << jsonNumber(m.phiBandDeg) << ",\n";
-  j << "    \"psi_band_deg\": " << jsonNumber(m.psiBandDeg) << ",\n";
-  j << "    \"turns\": [";
-  for (std::size_t i = 0; i < truth.turns.size(); ++i) {
-    const sim::TurnRecord& t = truth.turns[i];
-    const bool isOver = t.outcome != sim::TurnOutcome::InProgress;
-    j << (i ? ", " : "") << "{\"type\": " << jsonString(sim::toString(t.configuration))
-      << ", \"fitting\": " << jsonString(t.fittingId)
-      << ", \"outcome\": " << jsonString(sim::toString(t.outcome)) << ", \"rotation_error_deg\": "
-      << (t.rotationAchievedRad - t.targetRotationRad) * 180.0 / M_PI
-      << ", \"max_tilt_deg\": " << t.maxTiltRad * 180.0 / M_PI << ", \"duration_s\": "
-      << (isOver ? jsonNumber(t.endTimeS - t.entryTimeS) : std::string("null")) << "}";
-  }
-  j << "]\n";
-  j << "  },\n";
-  return j.str();
-}
 
 // The kernel's counters, all 0 when the firmware never started its scheduler.
 kernel::KernelStats firmwareStats() {
@@ -346,36 +279,7 @@ std::string report(const Options& options, const sim::Scenario& scenario, uint64
   j << "  \"sim_time_s\": " << simS << ",\n";
   j << "  \"wall_time_s\": " << wallS << ",\n";
   j << "  \"realtime_factor\": " << (wallS > 0.0 ? simS / wallS : 0.0) << ",\n";
-  j << "  \"ground_truth\": {\n";
-  j << "    \"route_distance_m\": " << truth.position.routeDistanceM << ",\n";
-  j << "    \"position\": {\"leg\": " << truth.position.leg
-    << ", \"id\": " << jsonString(truth.position.id) << ", \"offset_m\": " << truth.position.offsetM
-    << "},\n";
-  j << "    \"speed_mps\": " << truth.speedMps << ",\n";
-  j << "    \"psi_deg\": " << truth.psiRad * 180.0 / M_PI << ",\n";
-  j << "    \"phi_deg\": " << truth.phiRad * 180.0 / M_PI << ",\n";
-  j << "    \"energy_used_j\": " << truth.energyUsedJ << ",\n";
-  j << "    \"charge_used_mah\": " << truth.chargeUsedMah << ",\n";
-  j << "    \"battery_v\": " << truth.batteryVoltageV << ",\n";
-  j << "    \"battery_soc\": " << truth.batteryStateOfCharge << ",\n";
-  j << "    \"jammed\": " << (truth.jammed ? "true" : "false") << ",\n";
-  j << "    \"at_route_end\": " << (truth.atRouteEnd ? "true" : "false") << ",\n";
-  j << "    \"turns\": [";
-  for (std::size_t i = 0; i < truth.turns.size(); ++i) {
-    const sim::TurnRecord& t = truth.turns[i];
-    j << (i ? ", " : "") << "{\"fitting\": " << jsonString(t.fittingId)
-      << ", \"outcome\": " << jsonString(sim::toString(t.outcome))
-      << ", \"target_deg\": " << t.targetRotationRad * 180.0 / M_PI
-      << ", \"achieved_deg\": " << t.rotationAchievedRad * 180.0 / M_PI << "}";
-  }
-  j << "],\n";
-  j << "    \"stops\": [";
-  for (std::size_t i = 0; i < truth.stops.size(); ++i) {
-    const sim::StopEvent& s = truth.stops[i];
-    j << (i ? ", " : "") << "{\"time_s\": " << s.timeS
-      << ", \"route_distance_m\": " << s.position.routeDistanceM << "}";
-  }
-  j << "]\n  },\n";
+  j << "  \"ground_truth\": " << hil::sil::groundTruthJson(truth) << ",\n";
   j << "  \"link\": {\n";
   j << "    \"frames_to_firmware\": " << link.framesToFirmware << ",\n";
   j << "    \"frames_from_firmware\": " << link.framesFromFirmware << ",\n";
@@ -393,7 +297,10 @@ std::string report(const Options& options, const sim::Scenario& scenario, uint64
   j << "    \"control_commands_dropped\": " << firmwareLink.controlCommandsDropped << ",\n";
   j << "    \"beacons_sent\": " << run.advertiser->beaconsSent() << "\n";
   j << "  },\n";
-  j << controlReport(truth);
+  const std::vector<uint32_t>& sentMs = run.link->controlCommandSentMs();
+  j << "  \"control\": "
+    << hil::sil::controlJson(run.control, sentMs, run.metrics ? &*run.metrics : nullptr, truth)
+    << ",\n";
   j << "  \"firmware\": {\n";
   j << "    \"ticks\": " << kernelStats.ticks << ",\n";
   j << "    \"tick_overruns\": " << kernelStats.tickOverruns << ",\n";
