@@ -60,54 +60,52 @@ class WheelPidWindupTest : public ::testing::TestWithParam<WindupCase> {
     return dutyToReal(pid.updateDuty(toDuty(terms.proportionalDuty), toDuty(terms.integralStepDuty),
                                      signOf(terms.errorRadPerS)));
   }
+
+  // 5 s against a load the wheel cannot overcome at 0.3 duty (the bridge's limit, applied after
+  // the PID), then the load goes: returns the peak speed in the set-point's direction; the
+  // wheel is left as it ended. `limitDuty` is the PID's own output limit.
+  float saturateThenRelease(float limitDuty, Wheel& wheel) {
+    const float sign = GetParam().sign;
+    WheelPidGains gains;
+    gains.outputMaxDuty = limitDuty;
+    gains.outputMinDuty = -limitDuty;
+    pid_ = WheelPid(gains, kDt);
+    wheel.loadDuty = 0.25f * sign;
+    const float setpoint = 10.0f * sign;
+    const auto bridge = [](float duty) { return std::fmin(0.3f, std::fmax(-0.3f, duty)); };
+    for (int k = 0; k < 1000; ++k) {
+      wheel.step(bridge(step(pid_, setpoint, wheel.omegaRadPerS)));
+    }
+    saturatedBeforeRelease_ = pid_.saturated();
+    integralBeforeRelease_ = pid_.integralDuty();
+    wheel.loadDuty = 0.0f;
+    float peak = 0.0f;
+    for (int k = 0; k < 600; ++k) {
+      wheel.step(bridge(step(pid_, setpoint, wheel.omegaRadPerS)));
+      peak = std::fmax(peak, wheel.omegaRadPerS * sign);
+    }
+    return peak;
+  }
+
+  WheelPid pid_;
+  bool saturatedBeforeRelease_ = false;
+  Real integralBeforeRelease_ = 0.0f;
 };
 
 TEST_P(WheelPidWindupTest, GivesNoOvershootAfterALongSaturation) {
-  const float sign = GetParam().sign;
-  WheelPidGains gains;
-  gains.outputMaxDuty = 0.3f;
-  gains.outputMinDuty = -0.3f;
-  WheelPid pid(gains, kDt);
   Wheel wheel;
-  wheel.loadDuty = 0.25f * sign;  // the wheel cannot reach the set-point: saturated for 5 s
-  const float setpoint = 10.0f * sign;
-  for (int k = 0; k < 1000; ++k) {
-    wheel.step(step(pid, setpoint, wheel.omegaRadPerS));
-  }
-  EXPECT_TRUE(pid.saturated());
-  EXPECT_LE(std::fabs(pid.integralDuty()), 0.6f) << "the integrator did not wind up";
-  wheel.loadDuty = 0.0f;  // the load goes away
-  float peak = 0.0f;
-  for (int k = 0; k < 600; ++k) {
-    wheel.step(step(pid, setpoint, wheel.omegaRadPerS));
-    peak = std::fmax(peak, wheel.omegaRadPerS * sign);
-  }
+  const float peak = saturateThenRelease(0.3f, wheel);
+  EXPECT_TRUE(saturatedBeforeRelease_);
+  EXPECT_LE(std::fabs(integralBeforeRelease_), 0.6f) << "the integrator did not wind up";
   EXPECT_LT(peak, 10.5f) << "no overshoot beyond 5 %";
-  EXPECT_NEAR(wheel.omegaRadPerS, setpoint, 0.1f);
+  EXPECT_NEAR(wheel.omegaRadPerS, 10.0f * GetParam().sign, 0.1f);
 }
 
 TEST_P(WheelPidWindupTest, WithoutTheLimitTheSameRunOvershoots) {
   // The reference for the test above: the same PID given limits too wide to saturate, behind
-  // a clamp of its output that it does not know about, winds up and overshoots.
-  const float sign = GetParam().sign;
-  WheelPidGains gains;
-  gains.outputMaxDuty = 10.0f;
-  gains.outputMinDuty = -10.0f;
-  WheelPid pid(gains, kDt);
+  // the bridge's clamp that it does not know about, winds up and overshoots.
   Wheel wheel;
-  wheel.loadDuty = 0.25f * sign;
-  const float setpoint = 10.0f * sign;
-  const auto clamped = [](float duty) { return std::fmin(0.3f, std::fmax(-0.3f, duty)); };
-  for (int k = 0; k < 1000; ++k) {
-    wheel.step(clamped(step(pid, setpoint, wheel.omegaRadPerS)));
-  }
-  wheel.loadDuty = 0.0f;
-  float peak = 0.0f;
-  for (int k = 0; k < 600; ++k) {
-    wheel.step(clamped(step(pid, setpoint, wheel.omegaRadPerS)));
-    peak = std::fmax(peak, wheel.omegaRadPerS * sign);
-  }
-  EXPECT_GT(peak, 12.0f);
+  EXPECT_GT(saturateThenRelease(10.0f, wheel), 12.0f);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothLimitsBothEntries, WheelPidWindupTest,
