@@ -17,6 +17,9 @@ if(PIPENAV_TARGET MATCHES "^(robot|robot_hil|relay)$")
   set(PIPENAV_AVR ON)
 elseif(PIPENAV_TARGET MATCHES "^(native|host)$")
   set(PIPENAV_AVR OFF)
+  # The Python module (hil/python) links the firmware's host libraries (the relay nodes of a rig
+  # run are the real relay firmware), and a shared module takes only position-independent code.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 else()
   message(FATAL_ERROR
           "PIPENAV_TARGET must be robot, robot_hil, relay, native or host, not '${PIPENAV_TARGET}'")

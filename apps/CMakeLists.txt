@@ -12,19 +12,19 @@ pipenav_firmware_library(pipenav_apps_robot SOURCES robot/sensor_fit.cpp robot/m
                          LIBRARIES pipenav_drivers pipenav_apps_common pipenav_link)
 
 if(PIPENAV_TARGET STREQUAL "robot")
-  pipenav_avr_image(pipenav-robot SOURCES robot/main.cpp
+  pipenav_avr_image(pipenav-robot SOURCES robot/main.cpp robot/app.cpp
                     LIBRARIES pipenav_board_robot_mega2560 pipenav_apps_common pipenav_apps_robot)
 elseif(PIPENAV_TARGET STREQUAL "robot_hil")
   # The HIL image: the same robot app over the link-fed board (boards/robot_mega2560_hil).
-  pipenav_avr_image(pipenav-robot-hil SOURCES robot/main.cpp
+  pipenav_avr_image(pipenav-robot-hil SOURCES robot/main.cpp robot/app.cpp
                     LIBRARIES pipenav_board_robot_mega2560_hil pipenav_apps_common
                               pipenav_apps_robot)
 elseif(PIPENAV_TARGET STREQUAL "relay")
-  pipenav_avr_image(pipenav-relay SOURCES relay/main.cpp
+  pipenav_avr_image(pipenav-relay SOURCES relay/main.cpp relay/app.cpp
                     LIBRARIES pipenav_board_relay_mega2560 pipenav_apps_common)
 elseif(PIPENAV_TARGET STREQUAL "native")
   foreach(app robot relay)
-    add_executable(pipenav-${app}-native ${app}/main.cpp)
+    add_executable(pipenav-${app}-native ${app}/main.cpp ${app}/app.cpp)
     target_link_libraries(pipenav-${app}-native PRIVATE pipenav_board_native pipenav_apps_common
                           pipenav_firmware_options)
   endforeach()

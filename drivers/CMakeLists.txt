@@ -25,7 +25,7 @@ target_include_directories(pipenav_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/link/
 if(NOT PIPENAV_AVR)
   # Register-level chip fakes and the host bus types bound to them: used by the unit tests and by
   # the HIL world model. Host code: C++17 and the STL are fine here.
-  add_library(pipenav_drivers_host STATIC host/cc1200_fake.cpp)
+  add_library(pipenav_drivers_host STATIC host/cc1200_fake.cpp host/fake_io.cpp)
   target_compile_features(pipenav_drivers_host PRIVATE cxx_std_17)
   target_link_libraries(pipenav_drivers_host PRIVATE pipenav_warnings)
   target_include_directories(pipenav_drivers_host PUBLIC ${CMAKE_SOURCE_DIR})

@@ -26,8 +26,12 @@ void tickIsr() { SchedulerCore::active()->onTick(); }
 }  // namespace
 
 SchedulerCore::SchedulerCore(const TaskSpec* specs, TaskRuntime* runtime, uint16_t* nextRelease,
-                             uint8_t count)
-    : specs_(specs), runtime_(runtime), nextRelease_(nextRelease), count_(count) {}
+                             uint8_t count, void* context)
+    : specs_(specs),
+      runtime_(runtime),
+      nextRelease_(nextRelease),
+      count_(count),
+      context_(context) {}
 
 void SchedulerCore::start() {
   PN_ASSERT(1, count_ >= 1 && count_ <= kMaxTasks);
@@ -155,7 +159,7 @@ __attribute__((always_inline)) inline void SchedulerCore::runTask(const TaskSpec
                                                                   bool isPeriodicRelease) {
   TaskStats& stats = rt.stats;
   const uint32_t begin = port::cycles();
-  spec.run();
+  spec.run(context_);
   const uint32_t elapsed = port::cycles() - begin;
   taskCyclesThisPass_ += elapsed;
 
@@ -255,6 +259,17 @@ KernelStats SchedulerCore::kernelStats() const {
   s.nowCycles = port::cycles();
   return s;
 }
+
+#if !defined(__AVR__)
+void SchedulerCore::exchangeGlobals(SchedulerCore*& active, uint32_t& ticks) {
+  SchedulerCore* const outgoingActive = active_;
+  const uint32_t outgoingTicks = ticks_;
+  active_ = active;
+  ticks_ = ticks;
+  active = outgoingActive;
+  ticks = outgoingTicks;
+}
+#endif
 
 int8_t SchedulerCore::findTask(const char* name) const {
   for (uint8_t i = 0; i < count_; ++i) {

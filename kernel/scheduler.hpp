@@ -8,7 +8,9 @@
 
 namespace kernel {
 
-using TaskFunction = void (*)();
+/// A task body. `context` is the pointer the scheduler was made with (the application object
+/// that owns the table), so one table serves every instance of an app.
+using TaskFunction = void (*)(void* context);
 
 /// One row of a board's task table. The table is const and lives as long as the scheduler.
 struct TaskSpec {
@@ -65,7 +67,8 @@ class SchedulerCore {
   /// on every clean pass in between would keep a part that misses every few ticks alive).
   static constexpr uint8_t kWatchdogCleanPasses = 100;
 
-  SchedulerCore(const TaskSpec* specs, TaskRuntime* runtime, uint16_t* nextRelease, uint8_t count);
+  SchedulerCore(const TaskSpec* specs, TaskRuntime* runtime, uint16_t* nextRelease, uint8_t count,
+                void* context);
 
   /// Makes this the active scheduler, zeroes the tick count, arms the watchdog and starts the
   /// tick. Call once per image (host tests call it once per scheduler they make).
@@ -86,6 +89,8 @@ class SchedulerCore {
   void signal(uint8_t index);
 
   uint8_t taskCount() const { return count_; }
+  /// The pointer the tasks get: the application object that owns this scheduler.
+  void* context() const { return context_; }
   const TaskSpec& task(uint8_t index) const { return specs_[index]; }
   /// Statistics of task `index`, copied under a critical section.
   TaskStats taskStats(uint8_t index) const;
@@ -100,6 +105,12 @@ class SchedulerCore {
   /// The scheduler start() was called on (for ISRs and the console), or nullptr.
   static SchedulerCore* active() { return active_; }
 
+#if !defined(__AVR__)
+  /// Host port only (kernel/port/host, Machine): swaps the scheduler's globals (the active
+  /// scheduler and the tick count) with one simulated MCU's copy when another one takes over.
+  static void exchangeGlobals(SchedulerCore*& active, uint32_t& ticks);
+#endif
+
  private:
   void runTask(const TaskSpec& spec, TaskRuntime& rt, uint32_t releaseTick, bool isPeriodicRelease);
   void releaseAndRun(uint32_t releaseTick, bool hasTick, uint16_t events, uint16_t& taskRuns);
@@ -111,6 +122,7 @@ class SchedulerCore {
   // release scan walks 2 bytes per task (periods are 16-bit, so the comparisons wrap safely).
   uint16_t* nextRelease_;
   uint8_t count_;
+  void* context_;
 
   volatile uint16_t eventMask_ = 0;   // bit i: task i signalled
   volatile bool isPassBusy_ = false;  // a tick pass is in progress
@@ -145,8 +157,9 @@ class Scheduler : public SchedulerCore {
   static_assert(N >= 1 && N <= SchedulerCore::kMaxTasks, "1..16 tasks");
 
  public:
-  explicit Scheduler(const TaskSpec (&specs)[N])
-      : SchedulerCore(specs, runtime_, nextRelease_, N) {}
+  /// `context` is handed to every task (see TaskFunction).
+  explicit Scheduler(const TaskSpec (&specs)[N], void* context = nullptr)
+      : SchedulerCore(specs, runtime_, nextRelease_, N, context) {}
 
  private:
   TaskRuntime runtime_[N] = {};

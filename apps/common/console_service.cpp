@@ -5,10 +5,11 @@
 namespace common {
 
 void ConsoleService::sendBanner(const char* app, const char* board, uint8_t resetFlags,
-                                uint16_t lastAssertId, void (*appendDevices)(TextBuffer&)) {
+                                uint16_t lastAssertId,
+                                void (*appendDevices)(void* context, TextBuffer&)) {
   formatBanner(console_.line(), app, board, resetFlags, lastAssertId);
   if (appendDevices != nullptr) {
-    appendDevices(console_.line());
+    appendDevices(scheduler_.context(), console_.line());
   }
   console_.send();
 }
@@ -68,7 +69,7 @@ bool ConsoleService::serviceInput() {
   } else if (handler_ == nullptr) {
     reply.append(PN_FLASH_STRING("error: this image takes no commands"));
   } else {
-    handler_(reader_.line(), reply);
+    handler_(scheduler_.context(), reader_.line(), reply);
   }
   isInputLost_ = false;
   held_ = LineReader::Result::Pending;

@@ -25,16 +25,19 @@ class ConsoleService {
   /// Runs a command line (printable ASCII, not empty, at most LineReader::kCapacity characters;
   /// it may be modified) and writes the reply into `reply`: one line, "error: ..." if the
   /// command is not accepted. Task context; must not block.
-  using CommandHandler = void (*)(char* line, TextBuffer& reply);
+  /// `context` is the scheduler's (the app object).
+  using CommandHandler = void (*)(void* context, char* line, TextBuffer& reply);
   /// Count of received bytes lost so far (receive ring full, hardware overrun); may wrap.
   using LossCounter = uint16_t (*)();
   /// Received bytes taken per run at most: 115200 baud bring 58 bytes in 5 ms.
   static constexpr uint8_t kMaxBytesPerRun = 64;
 
+  /// The callbacks get the scheduler's context (kernel::SchedulerCore::context()).
   ConsoleService(Console::Sink sink, const kernel::SchedulerCore& scheduler,
                  StatusReport::AppLines appLines = {0, nullptr}, Source source = nullptr,
                  CommandHandler handler = nullptr, LossCounter lossCounter = nullptr)
       : console_(sink),
+        scheduler_(scheduler),
         report_(scheduler, appLines),
         source_(source),
         handler_(handler),
@@ -43,7 +46,7 @@ class ConsoleService {
   /// Queues the boot banner; call once before the scheduler starts. `appendDevices`, if given,
   /// adds the app's device health to the line (" radio=ok imu=absent").
   void sendBanner(const char* app, const char* board, uint8_t resetFlags, uint16_t lastAssertId,
-                  void (*appendDevices)(TextBuffer&) = nullptr);
+                  void (*appendDevices)(void* context, TextBuffer&) = nullptr);
   /// The task body: run every kPeriodTicks. Input is read up to the end of one line, which is
   /// held until no line is being sent; its reply goes out next (before the rest of a status
   /// report) and further input waits in the board's receive ring meanwhile. When the loss
@@ -56,6 +59,7 @@ class ConsoleService {
  private:
   Console console_;
   bool serviceInput();
+  const kernel::SchedulerCore& scheduler_;
 
   StatusReport report_;
   Source source_;

@@ -134,7 +134,7 @@ void StatusReport::formatNext(TextBuffer& out) {
   } else if (nextLine_ == cpuLine()) {
     formatCpuLine(out);
   } else if (nextLine_ < lineCount()) {
-    appLines_.format(out, static_cast<uint8_t>(nextLine_ - cpuLine() - 1U));
+    appLines_.format(scheduler_.context(), out, static_cast<uint8_t>(nextLine_ - cpuLine() - 1U));
   } else {
     return;
   }

@@ -32,10 +32,11 @@ void formatBanner(TextBuffer& out, const char* app, const char* board, uint8_t r
 /// sleep counts as idle: docs/kernel.md).
 class StatusReport {
  public:
-  /// Lines an app adds to the report: `format(out, index)` for index 0..count-1.
+  /// Lines an app adds to the report: `format(context, out, index)` for index 0..count-1, with
+  /// the scheduler's context (the app object).
   struct AppLines {
     uint8_t count;
-    void (*format)(TextBuffer& out, uint8_t index);
+    void (*format)(void* context, TextBuffer& out, uint8_t index);
   };
 
   explicit StatusReport(const kernel::SchedulerCore& scheduler, AppLines appLines = {0, nullptr})

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "devices.hpp"
 #include "kernel/port.hpp"
 #include "kernel/port/host/virtual_clock.hpp"
 #include "link_transport.hpp"
@@ -15,60 +16,65 @@
 namespace board {
 namespace {
 
-constexpr uint8_t kRadioSlots = 2;
+Instance* activeInstance = nullptr;
 
-struct RadioSlot {
-  host::Cc1200Fake chip;
-  void (*handler)() = nullptr;
-  bool isEnabled = false;
-};
-
-struct ImuSlot {
-  host::TwiBus bus{400000UL};
-  host::Mpu6050Fake chip;
-  void (*handler)() = nullptr;
-  bool isEnabled = false;
-  uint32_t ticksSinceSample = 0;
-};
-
-ImuSlot& imu() {
-  static ImuSlot slot;
-  return slot;
+// With no board active (before the first board call, or after the active one went) the
+// process's own takes over.
+Instance& activeBoard() {
+  if (activeInstance == nullptr) {
+    Instance::process().activate();
+  }
+  return *activeInstance;
 }
 
-RadioSlot& slot(uint8_t index) {
-  static RadioSlot slots[kRadioSlots];
-  return slots[index < kRadioSlots ? index : 0];
-}
-
-// A falling edge of GPIO0 (packet received or sent) is the radio's interrupt.
-void listenToGpio0(uint8_t index) {
-  slot(index).chip.setGpio0Listener([index](bool isHigh) {
-    RadioSlot& radio = slot(index);
-    if (!isHigh && radio.isEnabled && radio.handler != nullptr) {
-      radio.handler();
-    }
-  });
-}
-
-// Every millisecond of virtual time: without a world around the process nobody is on the air,
-// so a transmission ends within a millisecond; the IMU samples at its configured rate (a robot
-// at rest, level, at 25 degC).
-void (*rigClock)() = nullptr;
-
+// Every millisecond of the active board's virtual time: without a world around the process
+// nobody is on the air, so a transmission ends within a millisecond; the IMU samples at its
+// configured rate (a robot at rest, level, at 25 degC).
 void runDevices() {
-  if (rigClock != nullptr) {
-    rigClock();
+  Instance::Devices& d = activeDevices();
+  if (d.rigClock != nullptr) {
+    d.rigClock(d.rigContext);
   }
-  for (uint8_t i = 0; i < kRadioSlots; ++i) {
-    slot(i).chip.completeTransmission();
+  for (RadioSlot& radio : d.radios) {
+    radio.chip.completeTransmission();
   }
-  ImuSlot& sensor = imu();
+  ImuSlot& sensor = d.imu;
   const uint16_t rateHz = sensor.chip.sampleRateHz();
   if (rateHz != 0 && ++sensor.ticksSinceSample >= 1000U / rateHz) {
     sensor.ticksSinceSample = 0;
     sensor.chip.produceSample();
   }
+}
+
+// Powers the active board's devices up: fakes on their buses, interrupt lines wired, a robot at
+// rest, a battery at 12.0 V (3.0 V at the divider) and mid-scale sensors until a world drives them.
+void powerUp(Instance::Devices& d) {
+  kernel::port::host::setDeviceClock(&runDevices);
+  for (RadioSlot& radio : d.radios) {
+    radio.chip.setGpio0Listener([&radio](bool isHigh) {
+      // A falling edge of GPIO0 (packet received or sent) is the radio's interrupt.
+      if (!isHigh && radio.isEnabled) {
+        radio.handler();
+      }
+    });
+  }
+  ImuSlot& sensor = d.imu;
+  sensor.bus.attach(drivers::mpu6050::kAddressAd0Low, &sensor.chip);
+  sensor.chip.setAccelerationMps2(0.0f, 0.0f, 9.81f);
+  sensor.chip.setAngularRateRadPerS(0.0f, 0.0f, 0.0f);
+  sensor.chip.setTemperatureDegC(25.0f);
+  sensor.chip.setNoiseLsb(3);  // a real part at rest is never bit-for-bit quiet
+  sensor.chip.setIntListener([&sensor](bool isHigh) {
+    ImuInt::level() = isHigh;
+    if (sensor.isEnabled) {
+      sensor.handler();
+    }
+  });
+  for (uint8_t i = 0; i < 6; ++i) {
+    Adc::setResult(i, static_cast<uint16_t>(Adc::kFullScale / 2));
+  }
+  Adc::setResult(kBatteryAdcIndex,
+                 static_cast<uint16_t>(3.0 / 5.0 * 1024.0 * Adc::kSamplesPerResult));
 }
 
 /// --seconds range other than 0 (no limit): a tick (a shorter limit would round to 0 cycles,
@@ -84,27 +90,74 @@ constexpr double kMaxSeconds = 86400.0;
 
 }  // namespace
 
-host::Cc1200Fake& radioChip(uint8_t index) { return slot(index).chip; }
-
-void setRigClock(void (*clock)()) { rigClock = clock; }
-
-host::Mpu6050Fake& imuChip() { return imu().chip; }
-
-bool registerImuInterrupt(void (*handler)()) {
-  imu().handler = handler;
-  return true;
+Instance::Instance() : devices_(new Devices) {
+  Instance* const previous = activeInstance;
+  activate();
+  powerUp(*devices_);
+  if (previous != nullptr) {
+    previous->activate();
+  }
 }
 
-void enableImuInterrupt() { imu().isEnabled = true; }
-
-bool registerRadioInterrupt(uint8_t index, void (*handler)()) {
-  slot(index).handler = handler;
-  return true;
+Instance::~Instance() {
+  if (isActive()) {
+    activeInstance = nullptr;  // the process's board again (its machine and bank take over below)
+    host::setIoBank(nullptr);
+    host::attachCc1200Fake<0>(nullptr);
+    host::attachCc1200Fake<1>(nullptr);
+    host::attachTwiBus<0>(nullptr);
+  }
 }
 
-void enableRadioInterrupt() { slot(0).isEnabled = true; }
-void enableAatInterrupt() { slot(0).isEnabled = true; }
-void enableDetInterrupt() { slot(1).isEnabled = true; }
+// The kernel machine, the I/O bank and the static fake bus types all point at this board.
+void Instance::activate() {
+  activeInstance = this;
+  machine_.makeCurrent();
+  host::setIoBank(&io_);
+  host::attachCc1200Fake<0>(&devices_->radios[0].chip);
+  host::attachCc1200Fake<1>(&devices_->radios[1].chip);
+  host::attachTwiBus<0>(&devices_->imu.bus);
+}
+
+bool Instance::isActive() const { return activeInstance == this; }
+
+Instance& Instance::process() {
+  static Instance board;  // made (and activated) by the first board call
+  return board;
+}
+
+Instance& Instance::active() { return activeBoard(); }
+
+Instance::Devices& activeDevices() { return activeBoard().devices(); }
+
+host::Cc1200Fake& radioChip(uint8_t index) {
+  return activeDevices().radios[index < Instance::Devices::kRadioSlots ? index : 0].chip;
+}
+
+void setRigClock(void (*clock)(void*), void* context) {
+  activeDevices().rigClock = clock;
+  activeDevices().rigContext = context;
+}
+
+host::Mpu6050Fake& imuChip() { return activeDevices().imu.chip; }
+
+void attachImuInterrupt(void (*isr)(void*), void* context) {
+  activeDevices().imu.handler = {isr, context};
+}
+
+void enableImuInterrupt() { activeDevices().imu.isEnabled = true; }
+
+void attachRadioInterrupt(void (*isr)(void*), void* context) {
+  activeDevices().radios[0].handler = {isr, context};
+}
+void attachAatInterrupt(void (*isr)(void*), void* context) { attachRadioInterrupt(isr, context); }
+void attachDetInterrupt(void (*isr)(void*), void* context) {
+  activeDevices().radios[1].handler = {isr, context};
+}
+
+void enableRadioInterrupt() { activeDevices().radios[0].isEnabled = true; }
+void enableAatInterrupt() { activeDevices().radios[0].isEnabled = true; }
+void enableDetInterrupt() { activeDevices().radios[1].isEnabled = true; }
 
 void initialize(int argc, char** argv) {
   double seconds = 10.0;
@@ -129,34 +182,9 @@ void initialize(int argc, char** argv) {
       usage(argv[0], "unknown argument");
     }
   }
+  Instance::process().activate();
   kernel::port::host::setStopAtCycles(
       static_cast<uint64_t>(seconds * kernel::port::kCyclesPerSecond));
-  kernel::port::host::setDeviceClock(&runDevices);
-  host::attachCc1200Fake<0>(&slot(0).chip);
-  host::attachCc1200Fake<1>(&slot(1).chip);
-  for (uint8_t i = 0; i < kRadioSlots; ++i) {
-    listenToGpio0(i);
-  }
-  ImuSlot& sensor = imu();
-  sensor.bus.attach(drivers::mpu6050::kAddressAd0Low, &sensor.chip);
-  host::attachTwiBus<0>(&sensor.bus);
-  sensor.chip.setAccelerationMps2(0.0f, 0.0f, 9.81f);
-  sensor.chip.setAngularRateRadPerS(0.0f, 0.0f, 0.0f);
-  sensor.chip.setTemperatureDegC(25.0f);
-  sensor.chip.setNoiseLsb(3);  // a real part at rest is never bit-for-bit quiet
-  sensor.chip.setIntListener([](bool isHigh) {
-    ImuInt::level = isHigh;
-    ImuSlot& s = imu();
-    if (s.isEnabled && s.handler != nullptr) {
-      s.handler();
-    }
-  });
-  // A battery at 12.0 V (3.0 V at the divider) and mid-scale sensors until a world drives them.
-  for (uint8_t i = 0; i < 6; ++i) {
-    Adc::setResult(i, static_cast<uint16_t>(Adc::kFullScale / 2));
-  }
-  Adc::setResult(kBatteryAdcIndex,
-                 static_cast<uint16_t>(3.0 / 5.0 * 1024.0 * Adc::kSamplesPerResult));
   if (linkSpec != nullptr) {
     std::string error;
     std::unique_ptr<link::Transport> transport = link::openTransport(linkSpec, error);
@@ -169,8 +197,18 @@ void initialize(int argc, char** argv) {
 }
 
 uint8_t consoleWrite(const char* data, uint8_t length) {
-  std::fwrite(data, 1, length, stdout);
+  const Instance::Devices& d = activeDevices();
+  if (d.consoleOutput != nullptr) {
+    d.consoleOutput(d.consoleContext, data, length);
+  } else {
+    std::fwrite(data, 1, length, stdout);
+  }
   return length;
+}
+
+void setConsoleOutput(void (*output)(void*, const char*, uint8_t), void* context) {
+  activeDevices().consoleOutput = output;
+  activeDevices().consoleContext = context;
 }
 
 }  // namespace board

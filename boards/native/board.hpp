@@ -1,10 +1,14 @@
 // boards/native/board.hpp — the firmware as a Linux process: the kernel's host port with its
 // virtual clock, the console on stdout, and the same device names as the Mega boards backed by
 // host fakes (a register-level CC1200 per radio, pins, PWM channels and an ADC that hold state).
+// A board is an Instance: a process can hold several (the SIL: a robot and its relay nodes),
+// each with its own simulated MCU, fakes and link; the device names act on the active one.
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <stdint.h>
+
+#include <memory>
 
 #include "drivers/cc1200/cc1200.hpp"
 #include "drivers/encoder/quadrature.hpp"
@@ -15,12 +19,43 @@
 #include "drivers/motor/dc_motor.hpp"
 #include "drivers/mpu6050/mpu6050.hpp"
 #include "drivers/pump/micro_pump.hpp"
+#include "kernel/port/host/virtual_clock.hpp"
 #include "link.hpp"
 #include "link/frames.hpp"
 
 namespace board {
 
 constexpr const char* kName = "native";
+
+/// One native board: its simulated MCU (kernel Machine: clock, tick, watchdog, scheduler), its
+/// I/O bank (pins, PWM, ADC), its radio and IMU fakes and its link. The device names below, the
+/// kernel port and the link act on the active instance; a firmware instance's code runs only
+/// while its board is active. The process has one of its own, active from the start (a native
+/// firmware process's board); the SIL makes one more per relay node.
+class Instance {
+ public:
+  /// A new board at power-on. The board active before stays active (none before: this one is).
+  Instance();
+  ~Instance();
+  Instance(const Instance&) = delete;
+  Instance& operator=(const Instance&) = delete;
+
+  /// Makes this board (its MCU, I/O bank and devices) the one everything acts on.
+  void activate();
+  bool isActive() const;
+  /// The process's own board.
+  static Instance& process();
+  /// The board everything acts on now.
+  static Instance& active();
+
+  struct Devices;
+  Devices& devices() { return *devices_; }
+
+ private:
+  kernel::port::host::Machine machine_;
+  host::IoBank io_;
+  std::unique_ptr<Devices> devices_;
+};
 
 using StatusLed = host::FakePin<0>;
 
@@ -32,18 +67,15 @@ using Radio = FakeRadio<0>;
 using AatRadio = FakeRadio<0>;
 using DetRadio = FakeRadio<1>;
 
-/// The fake chip behind radio slot 0 or 1 (for a rig or test to inject and take packets).
+/// The fake chip behind radio slot 0 or 1 of the active board (for a rig or test to inject and
+/// take packets).
 host::Cc1200Fake& radioChip(uint8_t slot);
 
-/// The GPIO0 interrupt of each radio: the board calls the registered handler on a falling edge
-/// of the fake's line, as the INTn vector does on the Mega. PN_BOARD_*_ISR(handler) registers it
-/// before main() runs, so an app wires its handlers the same way on every board.
-bool registerRadioInterrupt(uint8_t slot, void (*handler)());
-#define PN_BOARD_RADIO_ISR_SLOT(slot, handler) \
-  static const bool pnRadioIsrRegistered##slot = ::board::registerRadioInterrupt(slot, &handler);
-#define PN_BOARD_RADIO_ISR(handler) PN_BOARD_RADIO_ISR_SLOT(0, handler)
-#define PN_BOARD_AAT_ISR(handler) PN_BOARD_RADIO_ISR_SLOT(0, handler)
-#define PN_BOARD_DET_ISR(handler) PN_BOARD_RADIO_ISR_SLOT(1, handler)
+/// The GPIO0 interrupt of each radio: the board calls `isr(context)` on a falling edge of the
+/// fake's line once enabled, as the INTn vector does on the Mega. Same calls on every board.
+void attachRadioInterrupt(void (*isr)(void*), void* context);
+void attachAatInterrupt(void (*isr)(void*), void* context);
+void attachDetInterrupt(void (*isr)(void*), void* context);
 void enableRadioInterrupt();
 void enableAatInterrupt();
 void enableDetInterrupt();
@@ -53,10 +85,8 @@ void enableDetInterrupt();
 using ImuTwi = host::FakeTwi<0>;
 using Imu = drivers::Mpu6050<ImuTwi>;
 using ImuInt = host::FakePin<40>;
-/// The fake's INT line; PN_BOARD_IMU_ISR registers the app's handler for its changes.
-bool registerImuInterrupt(void (*handler)());
-#define PN_BOARD_IMU_ISR(handler) \
-  static const bool pnImuIsrRegistered = ::board::registerImuInterrupt(&handler);
+/// The fake's INT line: `isr(context)` runs on its changes once enabled.
+void attachImuInterrupt(void (*isr)(void*), void* context);
 void enableImuInterrupt();
 /// The fake IMU (for a rig or test to set the motion it senses).
 host::Mpu6050Fake& imuChip();
@@ -93,9 +123,9 @@ constexpr uint8_t kBatteryAdcIndex = 5;
 
 using Pump = drivers::MicroPump<host::FakeClockOutput<1>, host::FakePin<31>, host::FakeDac<1>>;
 
-/// A rig's work for every millisecond of virtual time (the in-process SIL runner steps its world
-/// here), run before the board's own device work; set it before main() runs the firmware.
-void setRigClock(void (*clock)());
+/// A rig's work for every millisecond of the active board's virtual time (the SIL steps its world
+/// here), run before the board's own device work as `clock(context)`.
+void setRigClock(void (*clock)(void*), void* context);
 
 /// Motion commands come from the rig over the link (drivers/link ControlCommand).
 using ControlCommandFrame = hil::protocol::ControlCommand;
@@ -104,7 +134,7 @@ inline bool takeControlCommand(ControlCommandFrame& command) {
   return link::takeControlCommand(command);
 }
 
-/// Parses the command line and prepares the virtual clock:
+/// Parses the command line and prepares the process's board's virtual clock:
 ///   --seconds S   stop after S simulated seconds (default 10; 0 = run until killed)
 ///   --link SPEC   the rig link over a transport (link_transport.hpp): slcan:pty (a new
 ///                 pseudo-terminal, its path printed), slcan:DEVICE or socketcan:IFACE; the
@@ -112,8 +142,11 @@ inline bool takeControlCommand(ControlCommandFrame& command) {
 /// Prints usage and exits with status 2 on anything else, 4 when the link cannot be opened.
 void initialize(int argc, char** argv);
 
-/// Console byte sink: writes to stdout (always takes everything).
+/// Console byte sink: the active board's console (stdout unless setConsoleOutput chose another;
+/// always takes everything).
 uint8_t consoleWrite(const char* data, uint8_t length);
+/// Where the active board's console goes: `output(context, data, length)` (nullptr: stdout).
+void setConsoleOutput(void (*output)(void*, const char*, uint8_t), void* context);
 /// Console byte source: none on the native board (its commands come over the rig link), so
 /// always false.
 inline bool consoleRead(uint8_t&) { return false; }

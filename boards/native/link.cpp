@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "board.hpp"
+#include "devices.hpp"
 #include "kernel/assert.hpp"
-#include "kernel/spsc_ring.hpp"
 
 namespace board {
 namespace link {
@@ -21,25 +21,9 @@ constexpr float kRadPerCentidegree = 3.14159265f / 18000.0f;
 constexpr float kBatteryDividerRatio = 0.25f;
 constexpr uint32_t kStatusPeriodMs = 100;
 
-struct State {
-  protocol::Receiver receiver{protocol::Node::Firmware};
-  LinkCounters counters = {0, 0, 0, 0, 0, 0, 0, 0};
-  int16_t lastEncoderCounts[3] = {0, 0, 0};
-  uint8_t encoderPhase[3] = {0, 0, 0};  // position on the Gray cycle 00, 10, 11, 01
-  bool hasEncoderCounts = false;
-  uint8_t txPacketId = 0;
-  uint32_t lastStatusMs = 0;
-  kernel::SpscRing<protocol::ControlCommand, kControlCommandQueue> pendingCommands;
-  protocol::TimeSync timeSync = {0, 0, 0, 0};
-  bool hasTimeSync = false;
-  uint32_t transportErrors = 0;
-  bool isInterlocked = false;
-};
+using State = link::State;
 
-State& state() {
-  static State s;
-  return s;
-}
+State& state() { return activeDevices().link; }
 
 // Sets an encoder's A and B pins for a Gray-cycle position and runs its edge ISR, as a real
 // edge on either pin would.
@@ -48,8 +32,8 @@ void stepEncoder(uint8_t& phase, bool isForward) {
   phase = static_cast<uint8_t>((phase + (isForward ? 1U : 3U)) & 3U);
   static const bool kA[4] = {false, true, true, false};
   static const bool kB[4] = {false, false, true, true};
-  PinA::level = kA[phase];
-  PinB::level = kB[phase];
+  PinA::level() = kA[phase];
+  PinB::level() = kB[phase];
   Encoder::onEdgeIsr();
 }
 
@@ -178,26 +162,29 @@ uint8_t collect(protocol::Frame* out, uint8_t capacity, uint32_t nowMs) {
   protocol::Frame frame;
 
   protocol::MotorCommand motors;
-  motors.motor0DutyPermille = motorDutyPermille(host::FakePwmChannel<1, 799>::dutyCounts,
-                                                host::FakePin<21>::level, host::FakePin<22>::level);
-  motors.motor1DutyPermille = motorDutyPermille(host::FakePwmChannel<2, 799>::dutyCounts,
-                                                host::FakePin<23>::level, host::FakePin<24>::level);
-  motors.motor2DutyPermille = motorDutyPermille(host::FakePwmChannel<3, 799>::dutyCounts,
-                                                host::FakePin<25>::level, host::FakePin<26>::level);
+  motors.motor0DutyPermille =
+      motorDutyPermille(host::FakePwmChannel<1, 799>::dutyCounts(), host::FakePin<21>::level(),
+                        host::FakePin<22>::level());
+  motors.motor1DutyPermille =
+      motorDutyPermille(host::FakePwmChannel<2, 799>::dutyCounts(), host::FakePin<23>::level(),
+                        host::FakePin<24>::level());
+  motors.motor2DutyPermille =
+      motorDutyPermille(host::FakePwmChannel<3, 799>::dutyCounts(), host::FakePin<25>::level(),
+                        host::FakePin<26>::level());
   if (protocol::encode(motors, frame) == protocol::Error::None) {
     push(out, capacity, count, frame);
   }
 
   protocol::PumpCommand pump;
-  const bool isPumping = host::FakePin<31>::level && host::FakeClockOutput<1>::isEnabled;
+  const bool isPumping = host::FakePin<31>::level() && host::FakeClockOutput<1>::isEnabled();
   pump.enabled = isPumping ? 1 : 0;
   pump.frequencyHz = 0;
   pump.amplitudeVpp = 0;
   if (isPumping) {
     // Inverse of drivers::PumpSequencer::settingsFor: clock = 250 kHz / (TOP + 1) = 4 f, and
     // 0.35..1.3 V (a 12-bit code at 5 V) for 80..250 Vpp.
-    pump.frequencyHz = static_cast<uint16_t>(250000U / (host::FakeClockOutput<1>::top + 1U) / 4U);
-    const float millivolts = static_cast<float>(host::FakeDac<1>::code) * 5000.0f / 4095.0f;
+    pump.frequencyHz = static_cast<uint16_t>(250000U / (host::FakeClockOutput<1>::top() + 1U) / 4U);
+    const float millivolts = static_cast<float>(host::FakeDac<1>::code()) * 5000.0f / 4095.0f;
     const float vpp = 80.0f + (millivolts - 350.0f) * 170.0f / 950.0f;
     pump.amplitudeVpp = static_cast<uint8_t>(vpp < 0.0f ? 0.0f : (vpp > 250.0f ? 250.0f : vpp));
   }

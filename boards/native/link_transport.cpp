@@ -450,7 +450,7 @@ void sendFrames(Wire& w, uint32_t tickMs, bool isStepEnd) {
 }
 
 // At every millisecond boundary of virtual time (the board's rig clock).
-void onMillisecond() {
+void onMillisecond(void*) {
   Wire& w = wire();
   const uint32_t now = nowMs();
   sendFrames(w, now - 1, w.isRealTime || now >= w.stepEndMs);
@@ -489,7 +489,7 @@ void runOverTransport(std::unique_ptr<Transport> transport) {
   w.transport = std::move(transport);
   std::fprintf(stderr, "native: link %s\n", w.transport->peerName().c_str());
   std::fflush(stderr);
-  setRigClock(&onMillisecond);
+  setRigClock(&onMillisecond, nullptr);
   waitForStep(w, 0, kFirstSyncWaitMs);
 }
 

@@ -23,6 +23,14 @@ void initialize(int, char**) {
   sei();
 }
 
+namespace {
+avr::InterruptHook aatHook = {&avr::InterruptHook::ignore, nullptr};
+avr::InterruptHook detHook = {&avr::InterruptHook::ignore, nullptr};
+}  // namespace
+
+void attachAatInterrupt(void (*isr)(void*), void* context) { aatHook = {isr, context}; }
+void attachDetInterrupt(void (*isr)(void*), void* context) { detHook = {isr, context}; }
+
 void enableAatInterrupt() {
   AatIrq::setInput();
   avr::ExternalInterrupt<kAatInt>::enable(avr::Sense::FallingEdge);
@@ -38,3 +46,6 @@ uint8_t consoleWrite(const char* data, uint8_t length) {
 }
 
 }  // namespace board
+
+ISR(INT4_vect) { board::aatHook(); }
+ISR(INT5_vect) { board::detHook(); }

@@ -38,10 +38,10 @@ using DetRadio = drivers::Cc1200<RadioSpi, DetCs, RadioMiso>;
 /// The radios' interrupts, derived from their pins; the vectors below must match.
 constexpr int8_t kAatInt = avr::extIntOf<AatIrq>();
 constexpr int8_t kDetInt = avr::extIntOf<DetIrq>();
-static_assert(kAatInt == 4 && kDetInt == 5, "PN_BOARD_AAT_ISR/PN_BOARD_DET_ISR route INT4/INT5");
-/// Define the radios' GPIO0 vectors (INT4, INT5), calling `handler()` (main.cpp owns the radios).
-#define PN_BOARD_AAT_ISR(handler) PN_AVR_EXTINT_ISR(4, handler)
-#define PN_BOARD_DET_ISR(handler) PN_AVR_EXTINT_ISR(5, handler)
+static_assert(kAatInt == 4 && kDetInt == 5, "board.cpp routes INT4/INT5 to the radios' hooks");
+/// The app's radio interrupt bodies, run as `isr(context)` from INT4 (AAT) and INT5 (DET).
+void attachAatInterrupt(void (*isr)(void*), void* context);
+void attachDetInterrupt(void (*isr)(void*), void* context);
 /// Make the IRQ pin an input and enable its falling-edge interrupt (after the radio is set up).
 void enableAatInterrupt();
 void enableDetInterrupt();

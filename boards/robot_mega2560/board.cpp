@@ -161,6 +161,14 @@ bool serviceEncoderGuards() {
 
 uint8_t encoderStorms(uint8_t source) { return encoderGuards[source].trips(); }
 
+namespace {
+avr::InterruptHook radioHook = {&avr::InterruptHook::ignore, nullptr};
+avr::InterruptHook imuHook = {&avr::InterruptHook::ignore, nullptr};
+}  // namespace
+
+void attachRadioInterrupt(void (*isr)(void*), void* context) { radioHook = {isr, context}; }
+void attachImuInterrupt(void (*isr)(void*), void* context) { imuHook = {isr, context}; }
+
 void enableRadioInterrupt() {
   RadioIrq::setInput();
   avr::ExternalInterrupt<kRadioInt>::enable(avr::Sense::FallingEdge);
@@ -183,3 +191,6 @@ uint16_t consoleInputLost() {
 }
 
 }  // namespace board
+
+ISR(INT2_vect) { board::radioHook(); }
+ISR(PCINT0_vect) { board::imuHook(); }

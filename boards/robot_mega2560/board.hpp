@@ -82,18 +82,18 @@ using RadioSpi = avr::SpiMaster<4>;
 using Radio = drivers::Cc1200<RadioSpi, RadioCs, RadioMiso>;
 /// The radio's interrupt, derived from its pin (board.cpp static_asserts the vector below).
 constexpr int8_t kRadioInt = avr::extIntOf<RadioIrq>();
-static_assert(kRadioInt == 2, "PN_BOARD_RADIO_ISR routes INT2");
-/// Defines the radio interrupt's vector, calling `handler()` (main.cpp owns the radio object).
-#define PN_BOARD_RADIO_ISR(handler) PN_AVR_EXTINT_ISR(2, handler)
+static_assert(kRadioInt == 2, "board.cpp routes INT2 to the radio's hook");
+/// The app's radio interrupt body, run as `isr(context)` from INT2 once enabled.
+void attachRadioInterrupt(void (*isr)(void*), void* context);
 
 /// MPU-6050 at 400 kHz, interrupt-driven; INT (active high, latched) on PCINT4.
 using ImuTwi = avr::TwiMaster<400000UL>;
 using Imu = drivers::Mpu6050<ImuTwi>;
 /// The IMU data-ready pin's pin-change group, derived from its pin.
 constexpr int8_t kImuPinChangeGroup = avr::pinChangeGroupOf<ImuInt>();
-static_assert(kImuPinChangeGroup == 0, "PN_BOARD_IMU_ISR routes PCINT0");
-/// Defines the IMU data-ready vector (PCINT0 group), calling `handler()` on every change of INT.
-#define PN_BOARD_IMU_ISR(handler) PN_AVR_PCINT_ISR(0, handler)
+static_assert(kImuPinChangeGroup == 0, "board.cpp routes PCINT0 to the IMU's hook");
+/// The app's IMU data-ready body, run as `isr(context)` from PCINT0 on every change of INT.
+void attachImuInterrupt(void (*isr)(void*), void* context);
 /// Makes ImuInt an input and enables its pin-change interrupt.
 void enableImuInterrupt();
 

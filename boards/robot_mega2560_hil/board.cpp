@@ -13,8 +13,6 @@
 #include "link/codec.hpp"
 #include "link/slcan.hpp"
 
-void pnHilImuNotify();  // PN_BOARD_IMU_ISR in the app
-
 /// The link's counters, by name for the simavr runner's --read (extern "C": unmangled).
 extern "C" {
 volatile uint8_t pnHilLastLineError = 0;
@@ -40,6 +38,9 @@ constexpr uint8_t kTimer0Clock = _BV(CS01) | _BV(CS00);
 /// feeds the hardware watchdog while a TimeSync came within this many overflows (~1 s); after
 /// that the kernel's watchdog (250 ms) resets the MCU, and a reset leaves the motors off.
 constexpr uint8_t kLinkLossOverflows = 61;
+
+avr::InterruptHook radioHook = {&avr::InterruptHook::ignore, nullptr};
+avr::InterruptHook imuHook = {&avr::InterruptHook::ignore, nullptr};
 
 // Everything the link touches runs in the UART and Timer0 ISRs, with interrupts off.
 struct Link {
@@ -164,7 +165,7 @@ void startStep(const protocol::TimeSync& sync) {
   link.pendingCount = 0;
   if (link.isImuNew) {
     link.isImuNew = false;
-    pnHilImuNotify();
+    imuHook();
   }
   link.hasStarted = true;
   wdt_reset();
@@ -338,6 +339,9 @@ void initialize(int, char**) {
   sei();
 }
 
+void attachRadioInterrupt(void (*isr)(void*), void* context) { radioHook = {isr, context}; }
+void attachImuInterrupt(void (*isr)(void*), void* context) { imuHook = {isr, context}; }
+
 void enableRadioInterrupt() {
   RadioIrq::setInput();
   avr::ExternalInterrupt<2>::enable(avr::Sense::FallingEdge);
@@ -403,3 +407,5 @@ ISR(TIMER2_OVF_vect) {
     board::link.overflowsSinceSync = static_cast<uint8_t>(overflows + 1);
   }
 }
+
+ISR(INT2_vect) { board::radioHook(); }

@@ -36,7 +36,8 @@ using RadioIrq = avr::Pin<avr::PortD, 2>;
 using RadioReset = avr::Pin<avr::PortL, 0>;
 using RadioSpi = avr::SpiMaster<4>;
 using Radio = drivers::Cc1200<RadioSpi, RadioCs, RadioMiso>;
-#define PN_BOARD_RADIO_ISR(handler) PN_AVR_EXTINT_ISR(2, handler)
+/// The app's radio interrupt body, run as `isr(context)` from INT2 once enabled.
+void attachRadioInterrupt(void (*isr)(void*), void* context);
 void enableRadioInterrupt();
 
 // ---- The IMU, fed by the rig's ImuAccel/ImuGyro frames --------------------------------------
@@ -51,9 +52,8 @@ class Imu {
   drivers::mpu6050::Health health() const;
   uint8_t lastBusError() const { return 0; }
 };
-/// The app's data-ready handler: the link calls it when a new sample pair has been taken.
-#define PN_BOARD_IMU_ISR(handler) \
-  void pnHilImuNotify() { handler(); }
+/// The app's data-ready body: the link runs `isr(context)` when a new sample pair has been taken.
+void attachImuInterrupt(void (*isr)(void*), void* context);
 struct ImuInt {
   static bool read() { return true; }  // every notification is a new sample
 };

@@ -81,6 +81,16 @@ class PinChangeGroup {
   static volatile uint8_t& maskRegister() { return _SFR_MEM8(0x6B + G); }  // PCMSK0..2
 };
 
+/// An app's interrupt body and the object it belongs to, for a vector the board defines: the
+/// board calls it, the app attaches it (before the interrupt is enabled). Until then it does
+/// nothing.
+struct InterruptHook {
+  void (*isr)(void*);
+  void* context;
+  static void ignore(void*) {}
+  void operator()() const { isr(context); }
+};
+
 }  // namespace avr
 
 /// Routes INTn's vector to `handler()` (a static function, e.g. Encoder::onEdgeIsr).

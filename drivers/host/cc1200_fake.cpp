@@ -517,11 +517,14 @@ InjectResult Cc1200Fake::injectPacket(const std::vector<uint8_t>& payload, int8_
     setSync(false);
     return InjectResult::CrcFlushed;
   }
-  std::vector<uint8_t> bytes;
+  // Length byte, payload, status bytes: sized once (GCC 12 misreads push_back then insert).
+  std::vector<uint8_t> bytes(isVariable ? 1U : 0U);
   if (isVariable) {
-    bytes.push_back(static_cast<uint8_t>(payload.size()));
+    bytes[0] = static_cast<uint8_t>(payload.size());
   }
-  bytes.insert(bytes.end(), payload.begin(), payload.end());
+  bytes.resize(bytes.size() + payload.size());
+  std::copy(payload.begin(), payload.end(),
+            bytes.end() - static_cast<std::ptrdiff_t>(payload.size()));
   if ((pktCfg1 & 0x01U) != 0) {
     bytes.push_back(lastPacketRssi_);
     bytes.push_back(lastPacketLqi_);

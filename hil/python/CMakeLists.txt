@@ -9,19 +9,12 @@ set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the pipenav_hil mo
 find_package(Python REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
-# A shared module can only take position-independent objects from its static libraries.
-set_target_properties(pipenav_world pipenav_link PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
-# rig_session.cpp reuses the SIL runner's world link, advertiser and metrics (hil/sil) so a
-# HIL run's world side is the SIL's.
+# rig_session.cpp reuses the SIL runner's world link, advertiser, relay nodes and metrics
+# (hil/sil, pipenav_sil_core) so a HIL run's world side is the SIL's.
 # NO_EXTRAS: no link-time optimisation or stripping; the module is one translation unit over two
 # ordinary static libraries, so LTO would only lengthen the link.
-pybind11_add_module(pipenav_hil NO_EXTRAS bindings.cpp rig_session.cpp
-                    ${CMAKE_SOURCE_DIR}/hil/sil/world_link.cpp
-                    ${CMAKE_SOURCE_DIR}/hil/sil/minimal_advertiser.cpp
-                    ${CMAKE_SOURCE_DIR}/hil/sil/control_metrics.cpp
-                    ${CMAKE_SOURCE_DIR}/hil/sil/report.cpp)
+pybind11_add_module(pipenav_hil NO_EXTRAS bindings.cpp rig_session.cpp)
 target_compile_features(pipenav_hil PRIVATE cxx_std_17)
 target_link_libraries(pipenav_hil PRIVATE pipenav_warnings)
 target_include_directories(pipenav_hil PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(pipenav_hil PRIVATE pipenav_world pipenav_link)
+target_link_libraries(pipenav_hil PRIVATE pipenav_sil_core)

@@ -1,6 +1,7 @@
 // hil/python/rig_session.cpp — RigSession: the world side of one HIL run for the python-can rig
-// (hil/pipenav-hil): the world model, the same WorldLink, relay advertiser and control metrics
-// as the SIL runner, stepped one millisecond at a time by the harness, which owns the wire.
+// (hil/pipenav-hil): the world model, the same WorldLink, relay advertiser, relay-node firmware
+// instances and control metrics as the SIL runner, stepped one millisecond at a time by the
+// harness, which owns the wire.
 // SPDX-License-Identifier: Apache-2.0
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -13,6 +14,7 @@
 
 #include "hil/sil/control_metrics.hpp"
 #include "hil/sil/minimal_advertiser.hpp"
+#include "hil/sil/relay_nodes.hpp"
 #include "hil/sil/report.hpp"
 #include "hil/sil/world_link.hpp"
 #include "hil/sim/scenario.hpp"
@@ -40,7 +42,8 @@ class RigSession {
         seed_(seed.value_or(scenario.seed)),
         world_(scenario_, seed_),
         link_(world_),
-        advertiser_(world_) {
+        advertiser_(world_),
+        relays_(world_) {
     stepsPerTick_ =
         std::max<uint32_t>(1, static_cast<uint32_t>(std::lround(0.001 / world_.stepS())));
     const std::optional<double> scenarioSeconds =
@@ -87,7 +90,8 @@ class RigSession {
 
   bool isAcknowledged(uint32_t nowMs) const { return link_.isAcknowledged(nowMs); }
 
-  /// Ends the step at `tickMs`: the relay beacons, the world's step to tickMs + 1, the metrics;
+  /// Ends the step at `tickMs`: the relay beacons, the world's step to tickMs + 1, the relay
+  /// nodes' firmware through that millisecond, the metrics;
   /// returns the stop reason ("" to go on), with the SIL's rules.
   std::string advance(uint32_t tickMs) {
     advertiser_.tick(tickMs);
@@ -95,6 +99,7 @@ class RigSession {
       world_.step();
     }
     const uint32_t nextMs = tickMs + 1;
+    relays_.step(nextMs);
     const sim::GroundTruth truth = world_.groundTruth();
     if (metrics_) {
       metrics_->sample(nextMs / 1000.0, truth.speedMps, truth.phiRad * 180.0 / M_PI,
@@ -143,13 +148,16 @@ class RigSession {
 
   /// The "ground_truth" and "control" sections of the SIL report (sil_main.cpp's report(), the
   /// same keys and meanings), as one JSON object text: {"ground_truth": ..., "control": ...}.
+  /// The relay nodes' firmware that stopped (their RNAs).
+  std::vector<uint16_t> failedRelayNodes() const { return relays_.failedNodes(); }
+
   std::string sections() const {
     const sim::GroundTruth truth = world_.groundTruth();
     const sim::ControlSpec* control = scenario_.control ? &*scenario_.control : nullptr;
     return "{\"ground_truth\": " + sil::groundTruthJson(truth) + ", \"control\": " +
            sil::controlJson(control, link_.controlCommandSentMs(), metrics_ ? &*metrics_ : nullptr,
                             truth) +
-           "}";
+           ", \"relay_nodes\": " + sil::relayNodesJson(relays_) + "}";
   }
 
  private:
@@ -158,6 +166,7 @@ class RigSession {
   sim::World world_;
   sil::WorldLink link_;
   sil::MinimalAdvertiser advertiser_;
+  sil::RelayNodes relays_;
   std::optional<sil::ControlMetrics> metrics_;
   uint32_t stepsPerTick_ = 1;
   uint32_t limitMs_ = 0;
@@ -185,6 +194,8 @@ void bindRigSession(py::module_& m) {
       .def("counters", &RigSession::counters)
       .def_property_readonly("motor_duties", &RigSession::motorDuties)
       .def_property_readonly("jammed", &RigSession::jammed)
+      .def("failed_relay_nodes", &RigSession::failedRelayNodes,
+           "RNAs of the relay nodes whose firmware stopped.")
       .def("fitting_failures", &RigSession::fittingFailures,
            "One failure text per fitting the robot entered and did not pass, as pipenav-sil's")
       .def("truth_sample", &RigSession::truthSample,

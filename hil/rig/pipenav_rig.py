@@ -492,6 +492,7 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
     if session.jammed:
         failures.append("the robot jammed")
     failures.extend(session.fitting_failures())
+    failures.extend(f"relay node {rna}'s firmware stopped" for rna in session.failed_relay_nodes())
     if after_cut is not None:
         failures.append(f"the link was cut at {after_cut['cut_at_ms']} ms (fault injection)")
         if after_cut["motors_off_after_ms"] is None:
@@ -541,6 +542,7 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
         "ground_truth": sections["ground_truth"],
         "link": link,
         "control": sections["control"],
+        "relay_nodes": sections["relay_nodes"],
         "firmware": {"ticks": counters["tick_acks"], "tick_overruns": None,
                      "watchdog_withheld": None, "watchdog_expired": None},
         "target": target.name,

@@ -166,4 +166,19 @@ std::vector<std::string> fittingFailures(const sim::GroundTruth& truth) {
   return failures;
 }
 
+std::string relayNodesJson(const RelayNodes& relays) {
+  std::ostringstream j;
+  j << '[';
+  for (std::size_t i = 0; i < relays.size(); ++i) {
+    const RelayNodeCounters c = relays.counters(i);
+    j << (i ? ", " : "") << "{\"rna\": " << c.rna << ", \"firmware_ticks\": " << c.firmwareTicks
+      << ", \"packets_into_rx_fifo\": " << c.packetsIntoRxFifo
+      << ", \"packets_refused_by_chip\": " << c.packetsRefusedByChip
+      << ", \"packets_sent\": " << c.packetsSent
+      << ", \"packets_refused_by_world\": " << c.packetsRefusedByWorld << '}';
+  }
+  j << ']';
+  return j.str();
+}
+
 }  // namespace hil::sil

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hil/sil/control_metrics.hpp"
+#include "hil/sil/relay_nodes.hpp"
 #include "hil/sim/scenario.hpp"
 #include "hil/sim/world.hpp"
 
@@ -41,5 +42,8 @@ void endEvaluatedInterval(ControlMetrics* metrics, const sim::ControlSpec* contr
 /// misaligned, rotation error -3.65 deg, largest tilt 8.76 deg". A run passes only when the
 /// robot got through every fitting it entered (docs/sil.md, "Report").
 std::vector<std::string> fittingFailures(const sim::GroundTruth& truth);
+
+/// The report's "relay_nodes" section: per node its RNA, firmware ticks and radio counters.
+std::string relayNodesJson(const RelayNodes& relays);
 
 }  // namespace hil::sil

@@ -1,5 +1,6 @@
-// hil/sil/sil_main.cpp — pipenav-sil: the robot firmware (the native build's code, in this
-// process) against the world model, in lock-step, with a JSON report and optional CSV logs.
+// hil/sil/sil_main.cpp — pipenav-sil: the robot firmware and one relay firmware per relay node
+// (the native build's code, in this process, each on a native board instance of its own) against
+// the world model, in lock-step, with a JSON report and optional CSV logs.
 // SPDX-License-Identifier: Apache-2.0
 //
 // Usage: pipenav-sil SCENARIO.yaml [--json FILE] [--csv DIR] [--seed N] [--seconds S]
@@ -23,9 +24,11 @@
 #include <string>
 #include <vector>
 
+#include "apps/robot/app.hpp"
 #include "board.hpp"  // boards/native
 #include "hil/sil/control_metrics.hpp"
 #include "hil/sil/minimal_advertiser.hpp"
+#include "hil/sil/relay_nodes.hpp"
 #include "hil/sil/report.hpp"
 #include "hil/sil/world_link.hpp"
 #include "hil/sim/scenario.hpp"
@@ -34,9 +37,6 @@
 #include "kernel/port/host/virtual_clock.hpp"
 #include "kernel/scheduler.hpp"
 #include "link.hpp"  // boards/native
-
-// The robot firmware's main(), compiled into this program under another name (hil/sil/CMake).
-int pipenavRobotMain(int argc, char** argv);
 
 namespace {
 
@@ -132,11 +132,12 @@ Options parseOptions(int argc, char** argv) {
   return options;
 }
 
-// Everything the lock-step loop touches; one per process (the firmware is one per process too).
+// Everything the lock-step loop touches; one per process.
 struct Run {
   sim::World* world = nullptr;
   hil::sil::WorldLink* link = nullptr;
   hil::sil::MinimalAdvertiser* advertiser = nullptr;
+  hil::sil::RelayNodes* relays = nullptr;
   std::optional<hil::sil::ControlMetrics> metrics;
   const sim::ControlSpec* control = nullptr;
   uint32_t stepsPerTick = 1;
@@ -203,7 +204,7 @@ void writeCsvRow(uint32_t timeMs) {
 // firmware has finished the previous tick's work (its idle handler moves the clock) or is
 // busy-waiting at boot, so the world moves in lock-step with the firmware: collect what the
 // firmware sent during the millisecond, step the world, hand over what it senses now.
-void lockStep() {
+void lockStep(void*) {
   const uint32_t nextMs = nowMs();
   const uint32_t tickMs = nextMs - 1;
   protocol::Frame out[64];
@@ -218,6 +219,7 @@ void lockStep() {
   for (uint32_t i = 0; i < run.stepsPerTick; ++i) {
     run.world->step();
   }
+  run.relays->step(nextMs);
   ++run.ticks;
   if (run.csv.is_open() && nextMs % kCsvPeriodMs == 0) {
     writeCsvRow(nextMs);
@@ -301,6 +303,7 @@ std::string report(const Options& options, const sim::Scenario& scenario, uint64
   j << "  \"control\": "
     << hil::sil::controlJson(run.control, sentMs, run.metrics ? &*run.metrics : nullptr, truth)
     << ",\n";
+  j << "  \"relay_nodes\": " << hil::sil::relayNodesJson(*run.relays) << ",\n";
   j << "  \"firmware\": {\n";
   j << "    \"ticks\": " << kernelStats.ticks << ",\n";
   j << "    \"tick_overruns\": " << kernelStats.tickOverruns << ",\n";
@@ -328,6 +331,8 @@ int main(int argc, char** argv) {
   sim::World world(scenario, seed);
   hil::sil::WorldLink link(world);
   hil::sil::MinimalAdvertiser advertiser(world);
+  hil::sil::RelayNodes relays(world);
+  run.relays = &relays;
   run.world = &world;
   run.link = &link;
   run.advertiser = &advertiser;
@@ -368,13 +373,13 @@ int main(int argc, char** argv) {
   for (const protocol::Frame& frame : run.frames) {
     board::link::deliver(frame, 0);
   }
-  board::setRigClock(&lockStep);
-  char program[] = "pipenav-robot-sil";
-  char secondsFlag[] = "--seconds";
-  char unlimited[] = "0";
-  char* firmwareArgv[] = {program, secondsFlag, unlimited, nullptr};
+  // The robot on the process's own board (the relay nodes have theirs): no time limit of its
+  // own, the lock-step loop stops it.
+  board::setRigClock(&lockStep, nullptr);
+  kernel::port::host::setStopAtCycles(0);
+  static robot::App robotFirmware;  // as on the target: one static object
   const Clock::time_point wallStart = Clock::now();
-  pipenavRobotMain(3, firmwareArgv);
+  robotFirmware.run();
   const double wallS = std::chrono::duration<double>(Clock::now() - wallStart).count();
   std::fflush(stdout);
 
@@ -395,6 +400,9 @@ int main(int argc, char** argv) {
   if (board::link::counters().controlCommandsDropped != 0) {
     failures.push_back(std::to_string(board::link::counters().controlCommandsDropped) +
                        " motion commands dropped by the firmware's link (its queue was full)");
+  }
+  for (const uint16_t rna : relays.failedNodes()) {
+    failures.push_back("relay node " + std::to_string(rna) + "'s firmware stopped");
   }
   const sim::GroundTruth truth = world.groundTruth();
   if (truth.jammed) {

@@ -1,5 +1,6 @@
 // kernel/port/host/virtual_clock.hpp — controls of the host port: the virtual clock that stands
-// in for Timer0/Timer1, the modelled watchdog and the reset flags. Host builds only.
+// in for Timer0/Timer1, the modelled watchdog and the reset flags, per simulated MCU (Machine).
+// Host builds only.
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
@@ -8,6 +9,28 @@
 namespace kernel {
 namespace port {
 namespace host {
+
+/// One simulated MCU: its virtual clock, tick, idle and device-clock handlers, watchdog, reset
+/// flags and the scheduler's globals. The process starts on a machine of its own; a process that
+/// runs several firmware instances (the SIL: a robot and its relay nodes) makes one Machine per
+/// instance and makes it current before it runs that instance's code, or reads its scheduler's
+/// figures. Every other function here acts on the current machine.
+class Machine {
+ public:
+  Machine();
+  ~Machine();
+  Machine(const Machine&) = delete;
+  Machine& operator=(const Machine&) = delete;
+
+  /// Makes this the machine the port and the scheduler act on, until another one is made current.
+  void makeCurrent();
+  bool isCurrent() const;
+
+  struct State;
+
+ private:
+  State* state_;
+};
 
 /// Virtual CPU cycles since reset() (16 per microsecond, like the target).
 uint64_t nowCycles();
@@ -25,8 +48,6 @@ void advanceToNextTick();
 /// (a fake IMU takes a sample, a radio finishes sending).
 using DeviceClock = void (*)();
 void setDeviceClock(DeviceClock clock);
-
-void advanceToNextTick();
 
 /// What sleepUntilInterrupt() does on the host. The default advances to the next tick; a rig
 /// in lock-step installs one that waits for the world's next tick instead.
@@ -48,7 +69,7 @@ uint32_t watchdogFeeds();
 /// Reset flags that resetFlags() reports (default: power-on).
 void setResetFlags(uint8_t flags);
 
-/// Puts the whole host port back to its power-on state (tests call it between cases).
+/// Puts the current machine back to its power-on state (tests call it between cases).
 void reset();
 
 }  // namespace host

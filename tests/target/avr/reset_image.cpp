@@ -17,8 +17,8 @@ namespace {
 constexpr uint16_t kTestAssertId = 900;
 uint16_t faultRuns = 0;
 
-void consoleTask();
-void faultTask() {
+void consoleTask(void*);
+void faultTask(void*) {
   if (++faultRuns != 50) {
     return;
   }
@@ -38,7 +38,7 @@ const kernel::TaskSpec kTasks[] = {
 kernel::Scheduler<sizeof kTasks / sizeof kTasks[0]> scheduler(kTasks);
 common::ConsoleService consoleService(&board::consoleWrite, scheduler);
 
-void consoleTask() { consoleService.run(); }
+void consoleTask(void*) { consoleService.run(); }
 
 }  // namespace
 

@@ -8,7 +8,7 @@ pipenav_add_gtest(cc1200_test SOURCES cc1200_test.cpp LIBRARIES pipenav_drivers_
 pipenav_add_gtest(drivers_test
   SOURCES quadrature_test.cpp edge_guard_test.cpp dc_motor_test.cpp micro_pump_test.cpp
           sensor_channel_test.cpp
-  LIBRARIES pipenav_drivers)
+  LIBRARIES pipenav_drivers pipenav_drivers_host)
 
 # The AVR side with the firmware's compiler and flags: each driver instantiated over the
 # ATmega2560 types, linked into a whole image with the drivers' plain parts and the kernel port.

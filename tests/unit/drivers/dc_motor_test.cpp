@@ -89,21 +89,21 @@ TEST(DcMotorTest, DrivesPwmAndDirectionPins) {
   using InB = host::FakePin<12>;
   drivers::DcMotor<Pwm, InA, InB> motor(100);
   motor.initialize();
-  EXPECT_TRUE(Pwm::isConnected);
-  EXPECT_TRUE(InA::isOutput && InB::isOutput);
+  EXPECT_TRUE(Pwm::isConnected());
+  EXPECT_TRUE(InA::isOutput() && InB::isOutput());
   motor.setTarget(-750);
   motor.update(10);
-  EXPECT_EQ(Pwm::dutyCounts, 300);
-  EXPECT_FALSE(InA::level);
-  EXPECT_TRUE(InB::level);
+  EXPECT_EQ(Pwm::dutyCounts(), 300);
+  EXPECT_FALSE(InA::level());
+  EXPECT_TRUE(InB::level());
   motor.stop();
-  EXPECT_EQ(Pwm::dutyCounts, 0);
-  EXPECT_FALSE(InA::level || InB::level) << "stopped = braked to ground";
+  EXPECT_EQ(Pwm::dutyCounts(), 0);
+  EXPECT_FALSE(InA::level() || InB::level()) << "stopped = braked to ground";
 }
 
 TEST(MotorEnableTest, StartsDisarmedAndFailsafeCutsAtOnce) {
   using Enable = host::FakePin<20>;
-  Enable::level = true;
+  Enable::level() = true;
   drivers::MotorEnable<Enable>::initialize();
   EXPECT_FALSE(drivers::MotorEnable<Enable>::isArmed());
   drivers::MotorEnable<Enable>::arm();

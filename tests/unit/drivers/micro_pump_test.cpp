@@ -57,33 +57,33 @@ TEST(MicroPumpTest, DrivesEnableClockAndDac) {
   using Dac = host::FakeDac<1>;
   drivers::MicroPump<Clock, Enable, Dac> pump;
   pump.initialize();
-  EXPECT_TRUE(Enable::isOutput);
-  EXPECT_FALSE(Enable::level);
+  EXPECT_TRUE(Enable::isOutput());
+  EXPECT_FALSE(Enable::level());
   ASSERT_EQ(pump.start(100, 250, 500, 0), Status::Ok);
   pump.update(0);
-  EXPECT_TRUE(Enable::level);
-  EXPECT_TRUE(Clock::isEnabled);
-  EXPECT_EQ(Clock::top, 624);
-  EXPECT_EQ(Dac::code, 1065);
+  EXPECT_TRUE(Enable::level());
+  EXPECT_TRUE(Clock::isEnabled());
+  EXPECT_EQ(Clock::top(), 624);
+  EXPECT_EQ(Dac::code(), 1065);
   pump.update(500);
-  EXPECT_FALSE(Enable::level);
-  EXPECT_FALSE(Clock::isEnabled);
+  EXPECT_FALSE(Enable::level());
+  EXPECT_FALSE(Clock::isEnabled());
 }
 
 TEST(PwmDacTest, ScalesTwelveBitCodesToThePwmRangeAndClamps) {
   using Pwm = host::FakePwmChannel<9, 1023>;
   using Dac = drivers::PwmDac<Pwm>;
   Dac::initialize();
-  EXPECT_TRUE(Pwm::isConnected);
-  EXPECT_EQ(Pwm::dutyCounts, 0);
+  EXPECT_TRUE(Pwm::isConnected());
+  EXPECT_EQ(Pwm::dutyCounts(), 0);
   Dac::setCode(4095);
-  EXPECT_EQ(Pwm::dutyCounts, 1023);
+  EXPECT_EQ(Pwm::dutyCounts(), 1023);
   Dac::setCode(2048);
-  EXPECT_EQ(Pwm::dutyCounts, 512);
+  EXPECT_EQ(Pwm::dutyCounts(), 512);
   Dac::setCode(287);  // 0.35 V: the pump's 80 Vpp
-  EXPECT_EQ(Pwm::dutyCounts, 72);
+  EXPECT_EQ(Pwm::dutyCounts(), 72);
   Dac::setCode(60000);
-  EXPECT_EQ(Pwm::dutyCounts, 1023);
+  EXPECT_EQ(Pwm::dutyCounts(), 1023);
 }
 
 }  // namespace

@@ -86,13 +86,13 @@ TEST(QuadratureEncoderTest, ShellReadsThePinsInTheIsr) {
   using B = host::FakePin<2>;
   using Encoder = drivers::QuadratureEncoder<A, B>;
   Encoder::initialize();
-  EXPECT_FALSE(A::isOutput || B::isOutput);
-  ASSERT_TRUE(A::level && B::level) << "pull-ups on: an idle encoder reads 11";
+  EXPECT_FALSE(A::isOutput() || B::isOutput());
+  ASSERT_TRUE(A::level() && B::level()) << "pull-ups on: an idle encoder reads 11";
   // A leading B from 11: 01, 00, 10, 11.
   const bool cycle[4][2] = {{false, true}, {false, false}, {true, false}, {true, true}};
   for (const auto& s : cycle) {
-    A::level = s[0];
-    B::level = s[1];
+    A::level() = s[0];
+    B::level() = s[1];
     Encoder::onEdgeIsr();
   }
   EXPECT_EQ(Encoder::count(), 4);

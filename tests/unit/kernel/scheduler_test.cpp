@@ -24,15 +24,15 @@ struct Trace {
 Trace trace;
 
 uint64_t tickIndexNow() { return host::nowCycles() / kCyclesPerTick - 1; }
-void taskA() {
+void taskA(void*) {
   trace.runs.emplace_back(tickIndexNow(), 'A');
   host::advanceCycles(trace.cyclesPerRunA);
 }
-void taskB() {
+void taskB(void*) {
   trace.runs.emplace_back(tickIndexNow(), 'B');
   host::advanceCycles(trace.cyclesPerRunB);
 }
-void taskC() { trace.runs.emplace_back(tickIndexNow(), 'C'); }
+void taskC(void*) { trace.runs.emplace_back(tickIndexNow(), 'C'); }
 
 // 1.5 ms of work every 1 ms until the watchdog has expired, and at most kOverloadedRuns times:
 // with a broken watchdog rule the dispatcher would otherwise fall behind for ever (the test spun
@@ -40,14 +40,14 @@ void taskC() { trace.runs.emplace_back(tickIndexNow(), 'C'); }
 constexpr uint32_t kOverloadedRuns = 2000;  // 3 s of work: 12x the 250 ms watchdog
 uint32_t overloadedRuns = 0;
 bool watchdogExpiredDuringRun = false;
-void overloadedTask() {
+void overloadedTask(void*) {
   if (!host::hasWatchdogExpired() && overloadedRuns < kOverloadedRuns) {
     ++overloadedRuns;
     host::advanceCycles(kCyclesPerTick + kCyclesPerTick / 2);
   }
 }
 // Hangs once for 300 ms, longer than the 250 ms watchdog.
-void hangOnceTask() {
+void hangOnceTask(void*) {
   static bool hasHung = false;
   if (!hasHung) {
     hasHung = true;
@@ -59,13 +59,13 @@ void hangOnceTask() {
 // 1.5 ms of work on every 20th run, nothing on the others: a miss every 20 ticks, clean passes
 // between them (what an encoder storm did to the robot image, issue 10).
 uint32_t intermittentRuns = 0;
-void intermittentlyLateTask() {
+void intermittentlyLateTask(void*) {
   if (++intermittentRuns % 20 == 0) {
     host::advanceCycles(kCyclesPerTick + kCyclesPerTick / 2);
   }
 }
 // Late once, on its 50th run.
-void lateOnceTask() {
+void lateOnceTask(void*) {
   if (++intermittentRuns == 50) {
     host::advanceCycles(kCyclesPerTick + kCyclesPerTick / 2);
   }

@@ -120,11 +120,11 @@ uint8_t fakeSink(const char* data, uint8_t length) {
   output.append(data, length);
   return length;
 }
-void recordingHandler(char* line, common::TextBuffer& reply) {
+void recordingHandler(void*, char* line, common::TextBuffer& reply) {
   handled.emplace_back(line);
   reply.append("ok ").append(line);
 }
-void noTask() {}
+void noTask(void*) {}
 
 class ConsoleInputTest : public ::testing::Test {
  protected:

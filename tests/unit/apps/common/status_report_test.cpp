@@ -30,8 +30,8 @@ std::vector<std::string> reportLines(common::StatusReport& report) {
   return lines;
 }
 
-void quickTask() { host::advanceCycles(16 * 30); }  // 30 us
-void idleTask() {}
+void quickTask(void*) { host::advanceCycles(16 * 30); }  // 30 us
+void idleTask(void*) {}
 
 TEST(StatusReportTest, BannerNamesAppBoardVersionAndResetCause) {
   char storage[128];
@@ -73,7 +73,7 @@ TEST(StatusReportTest, ReportHasKernelDispatchAndOneLinePerTask) {
   EXPECT_EQ(report.restarted(), 1U) << "a report cut short by the next one is counted";
 }
 
-void formatAppLine(common::TextBuffer& out, uint8_t index) {
+void formatAppLine(void*, common::TextBuffer& out, uint8_t index) {
   out.append("app").appendField("line", index);
 }
 
@@ -93,11 +93,11 @@ TEST(StatusReportTest, AppLinesFollowTheTaskLines) {
 
 // 2.25 ms of work every 10 ms in one task, 0.3 ms every 5 ms in another, and the run loop asleep
 // for the rest: each report gives the shares of the second before it, consistently rounded.
-void heavyTask() { host::advanceCycles(16 * 2250); }
-void lightTask() { host::advanceCycles(16 * 300); }
+void heavyTask(void*) { host::advanceCycles(16 * 2250); }
+void lightTask(void*) { host::advanceCycles(16 * 300); }
 common::StatusReport* reportUnderTest = nullptr;
 std::vector<std::string> reportsSeen;
-void reporterTask() {
+void reporterTask(void*) {
   const std::vector<std::string> lines = reportLines(*reportUnderTest);
   reportsSeen.insert(reportsSeen.end(), lines.begin(), lines.end());
 }

@@ -1,0 +1,55 @@
+// hil/sil/relay_nodes.hpp — the relay nodes of a SIL run: the real relay firmware (relay::App),
+// one per relay node of the scenario, each on a native board instance of its own, run as a
+// coroutine in lock-step with the world, its AAT and DET radios on the world's air and its
+// console (the base-station uplink) kept line by line.
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hil/sim/world.hpp"
+
+namespace hil::sil {
+
+/// What one relay node's radios and firmware did in a run.
+struct RelayNodeCounters {
+  uint16_t rna = 0;
+  uint32_t firmwareTicks = 0;
+  uint64_t packetsIntoRxFifo = 0;      ///< world packets its chips took
+  uint64_t packetsRefusedByChip = 0;   ///< not listening, FIFO full, bad CRC flushed
+  uint64_t packetsSent = 0;            ///< on the air
+  uint64_t packetsRefusedByWorld = 0;  ///< the world would not send (busy, too long)
+};
+
+class RelayNodes {
+ public:
+  /// One firmware instance per relay node in `world`'s network, booted at time 0. The board that
+  /// is active when this is made (the robot's) is active again after every call.
+  explicit RelayNodes(sim::World& world);
+  ~RelayNodes();
+  RelayNodes(const RelayNodes&) = delete;
+  RelayNodes& operator=(const RelayNodes&) = delete;
+
+  /// Runs every node through the millisecond that ends at `nowMs`: the packets the world
+  /// delivered to its radios go into their RX FIFOs, its firmware runs to the millisecond
+  /// boundary, and what its radios sent goes on the air.
+  void step(uint32_t nowMs);
+
+  std::size_t size() const;
+  RelayNodeCounters counters(std::size_t node) const;
+  /// The node's console lines so far (banner, status reports, uplink), oldest first.
+  const std::vector<std::string>& consoleLines(std::size_t node) const;
+  /// Nodes whose firmware stopped (returned from its main loop, or its watchdog expired).
+  std::vector<uint16_t> failedNodes() const;
+
+  class Node;
+
+ private:
+  sim::World& world_;
+  std::vector<std::unique_ptr<Node>> nodes_;
+};
+
+}  // namespace hil::sil
