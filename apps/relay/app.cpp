@@ -10,7 +10,15 @@
 namespace relay {
 namespace {
 
+// On the AVR an image holds exactly one App (main.cpp's `image`): its tasks, interrupt bodies
+// and console callbacks reach it at its link-time address, so member accesses are absolute
+// (lds/sts) instead of relative to the context pointer, which costs extra instructions for
+// every member beyond the 63-byte displacement. A host process may hold several.
+#if defined(__AVR__)
+App& app(void*) { return image; }
+#else
 App& app(void* self) { return *static_cast<App*>(self); }
+#endif
 
 }  // namespace
 

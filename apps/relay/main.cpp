@@ -3,14 +3,10 @@
 #include "apps/relay/app.hpp"
 #include "board.hpp"
 
-namespace {
-
-relay::App app;  // static: the whole firmware's RAM is known at link time
-
-}  // namespace
+relay::App relay::image;  // static: the whole firmware's RAM is known at link time
 
 int main(int argc, char** argv) {
   board::initialize(argc, argv);
-  app.run();
+  relay::image.run();
   return 0;
 }

@@ -32,7 +32,15 @@ MotionControllerConfig controllerConfig() {
   return config;
 }
 
+// On the AVR an image holds exactly one App (main.cpp's `image`): its tasks, interrupt bodies
+// and console callbacks reach it at its link-time address, so member accesses are absolute
+// (lds/sts) instead of relative to the context pointer, which costs extra instructions for
+// every member beyond the 63-byte displacement. A host process may hold several.
+#if defined(__AVR__)
+App& app(void*) { return image; }
+#else
 App& app(void* self) { return *static_cast<App*>(self); }
+#endif
 
 void appendSensor(common::TextBuffer& out, kernel::FlashString name,
                   const drivers::SensorChannel& s, uint8_t decimals) {
@@ -134,20 +142,13 @@ void App::onImuInterrupt(void* self) {
   }
 }
 
-// ---- Tasks ------------------------------------------------------------------------------------
-void App::radioTask(void* self) { app(self).serviceRadio(); }
-void App::imuTask(void* self) { app(self).serviceImu(); }
-void App::controlTask(void* self) { app(self).control(); }
-void App::sensorsTask(void* self) { app(self).sampleSensors(); }
-void App::heartbeatTask(void*) { board::StatusLed::toggle(); }
-void App::consoleTask(void* self) { app(self).consoleService_.run(); }
-
+// ---- Task bodies (inlined into their one caller, the task function below) --------------------
 // The packets are not used yet: the radio session comes with the navigator.
-void App::serviceRadio() { radio_.service(lastPacket_); }
+__attribute__((always_inline)) inline void App::serviceRadio() { radio_.service(lastPacket_); }
 
 // Every 2 ms, and at once on data-ready: moves the IMU's bus state machine on (a burst read takes
 // ~0.5 ms on the wire, the task never waits for it) and converts a new sample.
-void App::serviceImu() {
+__attribute__((always_inline)) inline void App::serviceImu() {
   imu_.update();
   if (imu_.takeSample(imuSample_)) {
     isImuSampleFresh_ = true;
@@ -180,7 +181,7 @@ void App::takeNewCommand() {
 
 // A command from the board's command source (the rig on the native board); the last one stays
 // in force. A command with an impossible geometry is refused and counted.
-void App::takeMotionCommand() {
+__attribute__((always_inline)) inline void App::takeMotionCommand() {
   board::ControlCommandFrame frame;
   if (!board::takeControlCommand(frame)) {
     return;
@@ -196,7 +197,7 @@ void App::takeMotionCommand() {
 
 // Every 5 ms: encoders and the newest IMU sample in, one control step (observer, LQR, three
 // wheel PIDs, the phase logic), motors out. Idle keeps the bridges disarmed.
-void App::control() {
+__attribute__((always_inline)) inline void App::control() {
   takeMotionCommand();
   // An encoder edge source masked for a storm (docs/kernel.md, "Interrupt storms"): its counts
   // are not to be trusted, so the command falls back to Idle, whose step disarms the bridges,
@@ -234,7 +235,7 @@ void App::control() {
   motor3_.update(kControlPeriodTicks);
 }
 
-void App::sampleSensors() {
+__attribute__((always_inline)) inline void App::sampleSensors() {
   constexpr float kElapsedS = kSensorPeriodTicks / 1000.0f;
   for (uint8_t i = 0; i < kWaterSensorCount; ++i) {
     waterSensors_[i].update(board::Adc::result(i), board::Adc::kFullScale, kElapsedS);
@@ -243,6 +244,14 @@ void App::sampleSensors() {
   board::Adc::startSweep();  // ready, 10 ms from now, for the next run
   pump_.update(kernel::SchedulerCore::nowTicks());
 }
+
+// ---- Task functions (kernel::TaskFunction) ---------------------------------------------------
+void App::radioTask(void* self) { app(self).serviceRadio(); }
+void App::imuTask(void* self) { app(self).serviceImu(); }
+void App::controlTask(void* self) { app(self).control(); }
+void App::sensorsTask(void* self) { app(self).sampleSensors(); }
+void App::heartbeatTask(void*) { board::StatusLed::toggle(); }
+void App::consoleTask(void* self) { app(self).consoleService_.run(); }
 
 // ---- Status lines ----------------------------------------------------------------------------
 void App::appendDeviceHealth(void* self, common::TextBuffer& out) {

@@ -89,4 +89,7 @@ class App {
   common::ConsoleService consoleService_;
 };
 
+/// The image's one App, defined by main.cpp (app.cpp says how the AVR's tasks reach it).
+extern App image;
+
 }  // namespace robot

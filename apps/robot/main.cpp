@@ -3,14 +3,10 @@
 #include "apps/robot/app.hpp"
 #include "board.hpp"
 
-namespace {
-
-robot::App app;  // static: the whole firmware's RAM is known at link time
-
-}  // namespace
+robot::App robot::image;  // static: the whole firmware's RAM is known at link time
 
 int main(int argc, char** argv) {
   board::initialize(argc, argv);
-  app.run();
+  robot::image.run();
   return 0;
 }

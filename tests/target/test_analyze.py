@@ -195,11 +195,11 @@ def test_stack_txt_lists_only_the_images_own_functions(robot_elf):
     names = [r[2] for r in rows]
     # The control bench's and the other test images' functions are not the robot's.
     assert not any("Bench" in n or "bench" in n or "Trace" in n for n in names), names[:5]
-    # controlTask's frame from its own .su line, digits intact (109 B was printed as 19).
-    su = next((BUILD / "robot" / "apps").rglob("main.cpp.su")).read_text()
-    m = re.search(r":void \{anonymous\}::controlTask\(\)\t(\d+)\t", su)
+    # The control task's frame from its own .su line, digits intact (109 B was printed as 19).
+    su = next((BUILD / "robot" / "apps").rglob("app.cpp.su")).read_text()
+    m = re.search(r":static void robot::App::controlTask\(void\*\)\t(\d+)\t", su)
     assert m, su
-    control = [r for r in rows if r[2] == "(anonymous namespace)::controlTask()"]
+    control = [r for r in rows if r[2] == "robot::App::controlTask(void*)"]
     assert len(control) == 1 and int(control[0][0]) >= int(m[1]) >= 100, control
     assert int(control[0][1]) > int(control[0][0])  # its callees are below it
     frames = [int(r[0]) for r in rows]
