@@ -2,8 +2,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "hil/sil/relay_nodes.hpp"
 
-#include <ucontext.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -11,6 +9,7 @@
 
 #include "apps/relay/app.hpp"
 #include "board.hpp"  // boards/native
+#include "hil/sil/coroutine.hpp"
 #include "kernel/port/host/virtual_clock.hpp"
 #include "kernel/scheduler.hpp"
 
@@ -34,44 +33,27 @@ int8_t clampRssi(double dbm) { return static_cast<int8_t>(std::clamp(dbm, -128.0
 class RelayNodes::Node {
  public:
   // Leaves its own board active.
-  explicit Node(uint16_t rna) : rna_(rna), stack_(kStackBytes) {
+  explicit Node(uint16_t rna) : rna_(rna), firmware_(&Node::runFirmware, this, kStackBytes) {
     board_.activate();
     app_ = std::make_unique<relay::App>();
     board::setRigClock(&Node::yieldToRig, this);
     board::setConsoleOutput(&Node::keepConsole, this);
-    getcontext(&firmware_);
-    firmware_.uc_stack.ss_sp = stack_.data();
-    firmware_.uc_stack.ss_size = stack_.size();
-    firmware_.uc_link = &rig_;  // if the firmware ever returns, back to the rig for good
-    const uintptr_t self = reinterpret_cast<uintptr_t>(this);
-    makecontext(&firmware_, reinterpret_cast<void (*)()>(&Node::entry), 2,
-                static_cast<uint32_t>(self >> 32), static_cast<uint32_t>(self & 0xFFFFFFFFU));
   }
 
   uint16_t rna() const { return rna_; }
   board::Instance& board() { return board_; }
-  bool hasEnded() const { return hasEnded_; }
+  bool hasEnded() const { return firmware_.hasEnded(); }
   const std::vector<std::string>& lines() const { return lines_; }
   RelayNodeCounters& counters() { return counters_; }
 
   // With this node's board active: one millisecond of its firmware.
-  void resume() {
-    if (!hasEnded_) {
-      swapcontext(&rig_, &firmware_);
-    }
-  }
+  void resume() { firmware_.resume(); }
 
  private:
-  static void entry(uint32_t high, uint32_t low) {
-    Node* node = reinterpret_cast<Node*>((static_cast<uintptr_t>(high) << 32) | low);
-    node->app_->run();
-    node->hasEnded_ = true;  // the scheduler only returns when its clock is told to stop
-  }
+  // The scheduler only returns when its clock is told to stop: then the coroutine has ended.
+  static void runFirmware(void* self) { static_cast<Node*>(self)->app_->run(); }
 
-  static void yieldToRig(void* self) {
-    Node* node = static_cast<Node*>(self);
-    swapcontext(&node->firmware_, &node->rig_);
-  }
+  static void yieldToRig(void* self) { static_cast<Node*>(self)->firmware_.yield(); }
 
   static void keepConsole(void* self, const char* data, uint8_t length) {
     Node* node = static_cast<Node*>(self);
@@ -94,10 +76,7 @@ class RelayNodes::Node {
   uint16_t rna_;
   board::Instance board_;
   std::unique_ptr<relay::App> app_;
-  std::vector<char> stack_;
-  ucontext_t rig_{};
-  ucontext_t firmware_{};
-  bool hasEnded_ = false;
+  Coroutine firmware_;
   std::vector<std::string> lines_;
   std::string partial_;
   RelayNodeCounters counters_;
