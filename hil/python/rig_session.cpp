@@ -14,6 +14,7 @@
 
 #include "hil/sil/control_metrics.hpp"
 #include "hil/sil/minimal_advertiser.hpp"
+#include "hil/sil/mission_report.hpp"
 #include "hil/sil/relay_nodes.hpp"
 #include "hil/sil/report.hpp"
 #include "hil/sil/world_link.hpp"
@@ -157,7 +158,10 @@ class RigSession {
     return "{\"ground_truth\": " + sil::groundTruthJson(truth) + ", \"control\": " +
            sil::controlJson(control, link_.controlCommandSentMs(), metrics_ ? &*metrics_ : nullptr,
                             truth) +
-           ", \"relay_nodes\": " + sil::relayNodesJson(relays_) + "}";
+           ", \"relay_nodes\": " + sil::relayNodesJson(relays_) + ", \"mission\": " +
+           sil::missionJson(sil::matchStops(sil::plannedStops(world_.network()), truth.stops),
+                            truth) +
+           "}";
   }
 
  private:

@@ -543,6 +543,7 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
         "link": link,
         "control": sections["control"],
         "relay_nodes": sections["relay_nodes"],
+        "mission": sections["mission"],
         "firmware": {"ticks": counters["tick_acks"], "tick_overruns": None,
                      "watchdog_withheld": None, "watchdog_expired": None},
         "target": target.name,

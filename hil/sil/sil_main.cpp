@@ -28,6 +28,7 @@
 #include "board.hpp"  // boards/native
 #include "hil/sil/control_metrics.hpp"
 #include "hil/sil/minimal_advertiser.hpp"
+#include "hil/sil/mission_report.hpp"
 #include "hil/sil/relay_nodes.hpp"
 #include "hil/sil/report.hpp"
 #include "hil/sil/world_link.hpp"
@@ -304,6 +305,10 @@ std::string report(const Options& options, const sim::Scenario& scenario, uint64
     << hil::sil::controlJson(run.control, sentMs, run.metrics ? &*run.metrics : nullptr, truth)
     << ",\n";
   j << "  \"relay_nodes\": " << hil::sil::relayNodesJson(*run.relays) << ",\n";
+  j << "  \"mission\": "
+    << hil::sil::missionJson(
+           hil::sil::matchStops(hil::sil::plannedStops(run.world->network()), truth.stops), truth)
+    << ",\n";
   j << "  \"firmware\": {\n";
   j << "    \"ticks\": " << kernelStats.ticks << ",\n";
   j << "    \"tick_overruns\": " << kernelStats.tickOverruns << ",\n";
