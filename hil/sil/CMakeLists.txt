@@ -5,7 +5,7 @@
 set(firmware_options "-std=c++14;-fno-exceptions;-fno-rtti;-fno-threadsafe-statics;-Wdouble-promotion")
 
 add_library(pipenav_sil_core STATIC world_link.cpp minimal_advertiser.cpp control_metrics.cpp
-            report.cpp mission_report.cpp relay_nodes.cpp coroutine.cpp
+            report.cpp mission_report.cpp mission_log.cpp relay_nodes.cpp coroutine.cpp
             ${CMAKE_SOURCE_DIR}/apps/relay/app.cpp)
 target_compile_features(pipenav_sil_core PRIVATE cxx_std_17)
 target_include_directories(pipenav_sil_core PUBLIC ${CMAKE_SOURCE_DIR})

@@ -4,7 +4,7 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Usage: pipenav-sil SCENARIO.yaml [--json FILE] [--csv DIR] [--seed N] [--seconds S]
-//                                  [--console FILE]
+//                                  [--console FILE] [--log FILE]
 // Without --seconds a run lasts the scenario's control.durationS, else 10 s.
 // Exit status: 0 the run passed; 1 it failed (the report says why); 2 bad arguments or a bad
 // scenario file (the message names the file, line and field).
@@ -28,6 +28,7 @@
 #include "board.hpp"  // boards/native
 #include "hil/sil/control_metrics.hpp"
 #include "hil/sil/minimal_advertiser.hpp"
+#include "hil/sil/mission_log.hpp"
 #include "hil/sil/mission_report.hpp"
 #include "hil/sil/relay_nodes.hpp"
 #include "hil/sil/report.hpp"
@@ -58,6 +59,7 @@ struct Options {
   std::string jsonPath;
   std::string csvDirectory;
   std::string consolePath;
+  std::string logPath;  ///< the mission log; "-" is stderr
   std::optional<uint64_t> seed;
   std::optional<double> seconds;  ///< --seconds; else the scenario's control.durationS
 };
@@ -65,7 +67,7 @@ struct Options {
 [[noreturn]] void usage(const std::string& problem) {
   std::cerr << "pipenav-sil: " << problem << "\n"
             << "usage: pipenav-sil SCENARIO.yaml [--json FILE] [--csv DIR] [--seed N]"
-               " [--seconds S] [--console FILE]\n";
+               " [--seconds S] [--console FILE] [--log FILE]\n";
   std::exit(2);
 }
 
@@ -109,6 +111,8 @@ Options parseOptions(int argc, char** argv) {
       options.csvDirectory = argv[++i];
     } else if (arg == "--console" && hasValue) {
       options.consolePath = argv[++i];
+    } else if (arg == "--log" && hasValue) {
+      options.logPath = argv[++i];
     } else if (arg == "--seed" && hasValue) {
       options.seed = wholeNumber(argv[++i], kMaxSeed);
       if (!options.seed) {
@@ -139,6 +143,7 @@ struct Run {
   hil::sil::WorldLink* link = nullptr;
   hil::sil::MinimalAdvertiser* advertiser = nullptr;
   hil::sil::RelayNodes* relays = nullptr;
+  hil::sil::MissionLog* log = nullptr;
   std::optional<hil::sil::ControlMetrics> metrics;
   const sim::ControlSpec* control = nullptr;
   uint32_t stepsPerTick = 1;
@@ -226,6 +231,7 @@ void lockStep(void*) {
     writeCsvRow(nextMs);
   }
   const sim::GroundTruth truth = run.world->groundTruth();
+  run.log->observe(truth);
   if (run.metrics) {
     run.metrics->sample(nextMs / 1000.0, truth.speedMps, truth.phiRad * 180.0 / M_PI,
                         truth.psiRad * 180.0 / M_PI);
@@ -338,6 +344,18 @@ int main(int argc, char** argv) {
   hil::sil::MinimalAdvertiser advertiser(world);
   hil::sil::RelayNodes relays(world);
   run.relays = &relays;
+  std::ofstream logFile;
+  if (!options.logPath.empty() && options.logPath != "-") {
+    logFile.open(options.logPath);
+    if (!logFile) {
+      std::cerr << "pipenav-sil: cannot write the mission log " << options.logPath << '\n';
+      return 2;
+    }
+  }
+  std::ostream* logStream =
+      options.logPath.empty() ? nullptr : (options.logPath == "-" ? &std::cerr : &logFile);
+  hil::sil::MissionLog missionLog(logStream, hil::sil::plannedStops(world.network()));
+  run.log = &missionLog;
   run.world = &world;
   run.link = &link;
   run.advertiser = &advertiser;

@@ -70,6 +70,27 @@ def test_single_junction_runs_lock_step_and_hears_the_relay(tmp_path):
     assert report["firmware"]["watchdog_expired"] is False
 
 
+def test_every_relay_node_runs_its_own_firmware_in_lock_step(tmp_path):
+    report = run_report(tmp_path, "network-bend-tee", "--seconds", "3")
+    assert report["result"] == "pass", report["failures"]
+    nodes = report["relay_nodes"]
+    assert [n["rna"] for n in nodes] == [1, 2, 3], "one firmware per relay node of the network"
+    # Each node's kernel ticked every millisecond of the world (its boot takes none).
+    assert all(n["firmware_ticks"] >= 2990 for n in nodes), nodes
+    mission = report["mission"]
+    assert mission["relay_nodes_planned"] == 2, "rna 3 is on the run not taken"
+    assert [s["configuration"] for s in mission["stops"]] == ["bend90", "teeBranch"]
+
+
+def test_mission_log_tells_each_fitting_passage(tmp_path):
+    log = tmp_path / "mission.log"
+    run_report(tmp_path, "turn-tee-pipe9", "--log", str(log))
+    lines = log.read_text().splitlines()
+    assert any("world: enters tee1 (teeBranch)" in line for line in lines), lines
+    leaves = [line for line in lines if "world: leaves tee1: succeeded" in line]
+    assert len(leaves) == 1, lines
+
+
 def test_buried_network_beacons_do_not_reach_the_robot_at_the_launch(tmp_path):
     report = run_report(tmp_path, "network-bend-tee", "--seconds", "2")
     assert report["result"] == "pass"
