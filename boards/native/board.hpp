@@ -123,6 +123,9 @@ constexpr uint8_t kBatteryAdcIndex = 5;
 
 using Pump = drivers::MicroPump<host::FakeClockOutput<1>, host::FakePin<31>, host::FakeDac<1>>;
 
+/// The EEPROM: 4 KiB in the active board's I/O bank, erased at power-on.
+using Eeprom = host::FakeEeprom;
+
 /// A rig's work for every millisecond of the active board's virtual time (the SIL steps its world
 /// here), run before the board's own device work as `clock(context)`.
 void setRigClock(void (*clock)(void*), void* context);

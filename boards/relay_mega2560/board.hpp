@@ -6,6 +6,7 @@
 
 #include <stdint.h>
 
+#include "drivers/avr/eeprom.hpp"
 #include "drivers/avr/ext_interrupt.hpp"
 #include "drivers/avr/gpio.hpp"
 #include "drivers/avr/spi.hpp"
@@ -45,6 +46,10 @@ void attachDetInterrupt(void (*isr)(void*), void* context);
 /// Make the IRQ pin an input and enable its falling-edge interrupt (after the radio is set up).
 void enableAatInterrupt();
 void enableDetInterrupt();
+
+/// The MCU's 4 KiB EEPROM (configuration kept over resets: the mission map, the relay's
+/// junction command and key).
+using Eeprom = avr::Eeprom;
 
 /// Clocks, pins and the console UART; enables interrupts. Call first in main().
 void initialize(int argc, char** argv);

@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include "drivers/avr/adc.hpp"
+#include "drivers/avr/eeprom.hpp"
 #include "drivers/avr/ext_interrupt.hpp"
 #include "drivers/avr/gpio.hpp"
 #include "drivers/avr/spi.hpp"
@@ -143,6 +144,10 @@ using Pump = drivers::MicroPump<PumpClockTimer, PumpEnable, PumpDac>;
 /// one the robot image stays Idle, bridges disarmed.
 using ControlCommandFrame = hil::protocol::ControlCommand;
 inline bool takeControlCommand(ControlCommandFrame&) { return false; }
+
+/// The MCU's 4 KiB EEPROM (configuration kept over resets: the mission map, the relay's
+/// junction command and key).
+using Eeprom = avr::Eeprom;
 
 /// Clocks, pins and the console UART; enables interrupts. Call first in main().
 void initialize(int argc, char** argv);

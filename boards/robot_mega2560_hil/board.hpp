@@ -7,6 +7,7 @@
 
 #include <stdint.h>
 
+#include "drivers/avr/eeprom.hpp"
 #include "drivers/avr/ext_interrupt.hpp"
 #include "drivers/avr/gpio.hpp"
 #include "drivers/avr/spi.hpp"
@@ -110,6 +111,10 @@ constexpr uint8_t kBatteryAdcIndex = 5;
 /// Motion commands from the rig's ControlCommand frames, oldest first (a queue of 4).
 using ControlCommandFrame = hil::protocol::ControlCommand;
 bool takeControlCommand(ControlCommandFrame& command);
+
+/// The MCU's 4 KiB EEPROM (configuration kept over resets: the mission map, the relay's
+/// junction command and key).
+using Eeprom = avr::Eeprom;
 
 /// Pins in their safe state, UART0 at kLinkBaud with the SLCAN link, the lock-step gate on
 /// Timer0/Timer1; enables interrupts. Call first in main().

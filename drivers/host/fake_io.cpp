@@ -3,6 +3,13 @@
 #include "drivers/host/fake_io.hpp"
 
 namespace host {
+
+IoBank::IoBank() {
+  for (uint8_t& byte : eeprom) {
+    byte = 0xFF;
+  }
+}
+
 namespace {
 
 IoBank processBank;

@@ -1,8 +1,8 @@
 // drivers/host/fake_io.hpp — host stand-ins for pins, PWM channels, the pump clock, a DAC and
-// the ADC scan: the same static interfaces as the AVR types, backed by plain state in an I/O
-// bank that tests and the world model read and set. One bank per simulated MCU: a process that
-// runs several firmware instances gives each its own (setIoBank), as each board has its own pins.
-// SPDX-License-Identifier: Apache-2.0
+// the ADC scan and the EEPROM: the same static interfaces as the AVR types, backed by plain state
+// in an I/O bank that tests and the world model read and set. One bank per simulated MCU: a process
+// that runs several firmware instances gives each its own (setIoBank), as each board has its own
+// pins. SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <stdint.h>
@@ -15,6 +15,7 @@ struct IoBank {
   static constexpr unsigned kPins = 64;
   static constexpr unsigned kChannels = 16;
   static constexpr unsigned kAdcEntries = 16;
+  static constexpr uint16_t kEepromBytes = 4096;
 
   bool pinLevel[kPins] = {};
   bool pinIsOutput[kPins] = {};
@@ -27,6 +28,13 @@ struct IoBank {
   uint8_t adcChannels[kAdcEntries] = {};
   uint16_t adcResults[kAdcEntries] = {};
   uint16_t adcSweeps = 0;
+  uint8_t eeprom[kEepromBytes];  ///< erased (0xFF) at power-on, like a new part
+  uint16_t eepromAddress = 0;    ///< the update in progress (FakeEeprom)
+  const uint8_t* eepromData = nullptr;
+  uint16_t eepromRemaining = 0;
+  uint32_t eepromBytesWritten = 0;
+
+  IoBank();
 };
 
 /// The bank the fakes act on now: the process's own unless setIoBank() chose another.
@@ -113,6 +121,51 @@ struct FakeScanningAdc {
     ioBank().adcResults[index] = raw > kFullScale ? kFullScale : raw;
     ++ioBank().adcSweeps;
   }
+};
+
+/// The EEPROM (avr::Eeprom's interface): 4 KiB in the bank, one byte programmed per poll()
+/// (the part takes ~3.4 ms per byte, longer than a tick, so the firmware polls as it would on
+/// the target), bytes that already hold the value skipped.
+struct FakeEeprom {
+  static constexpr uint16_t kSize = IoBank::kEepromBytes;
+
+  static bool read(uint16_t address, uint8_t* out, uint16_t length) {
+    if (address > kSize || length > kSize - address) {
+      return false;
+    }
+    for (uint16_t i = 0; i < length; ++i) {
+      out[i] = ioBank().eeprom[address + i];
+    }
+    return true;
+  }
+  static bool update(uint16_t address, const uint8_t* data, uint16_t length) {
+    IoBank& bank = ioBank();
+    if (!isIdle() || address > kSize || length > kSize - address) {
+      return false;
+    }
+    bank.eepromAddress = address;
+    bank.eepromData = data;
+    bank.eepromRemaining = length;
+    return true;
+  }
+  static void poll() {
+    IoBank& bank = ioBank();
+    while (bank.eepromRemaining != 0) {
+      const bool isSame = bank.eeprom[bank.eepromAddress] == *bank.eepromData;
+      if (!isSame) {
+        bank.eeprom[bank.eepromAddress] = *bank.eepromData;
+        ++bank.eepromBytesWritten;
+      }
+      ++bank.eepromAddress;
+      ++bank.eepromData;
+      --bank.eepromRemaining;
+      if (!isSame) {
+        return;  // one programmed byte per poll
+      }
+    }
+  }
+  static bool isIdle() { return ioBank().eepromRemaining == 0; }
+  static uint32_t bytesWritten() { return ioBank().eepromBytesWritten; }
 };
 
 }  // namespace host

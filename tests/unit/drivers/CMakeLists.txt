@@ -7,7 +7,7 @@ pipenav_add_gtest(cc1200_test SOURCES cc1200_test.cpp LIBRARIES pipenav_drivers_
 # Encoders and their storm guard, motors, pump, analog sensors: logic and thin shells over host fakes.
 pipenav_add_gtest(drivers_test
   SOURCES quadrature_test.cpp edge_guard_test.cpp dc_motor_test.cpp micro_pump_test.cpp
-          sensor_channel_test.cpp
+          sensor_channel_test.cpp fake_eeprom_test.cpp
   LIBRARIES pipenav_drivers pipenav_drivers_host)
 
 # The AVR side with the firmware's compiler and flags: each driver instantiated over the
