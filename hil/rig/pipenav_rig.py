@@ -36,7 +36,7 @@ NATIVE_BINARY = BUILD / "native" / "apps" / "pipenav-robot-native"
 SIMAVR_RUNNER = BUILD / "host" / "hil" / "simavr" / "pipenav-simavr"
 SIMAVR_IMAGE = BUILD / "robot_mega2560_hil" / "pipenav-robot-hil.elf"
 #: The simavr run's own limit of simulated time; the rig stops it long before.
-SIMAVR_LIMIT_S = 100000
+SIMAVR_LIMIT_S = 86400  # the runner's longest run (a simulated day)
 
 #: Wall time the rig waits for the firmware's TickAck of a step before it gives up.
 DEFAULT_STEP_TIMEOUT_S = 5.0
