@@ -52,7 +52,8 @@ struct Link {
   // Sources.
   drivers::mpu6050::ImuSample imu = {{0.0f, 0.0f, 9.81f}, {0.0f, 0.0f, 0.0f}, 25.0f};
   bool hasImu = false;
-  bool isImuNew = false;
+  bool isImuNew = false;      // a pair arrived in this step: the data-ready hook is due
+  bool isImuUntaken = false;  // a pair arrived since the app last took one
   int16_t encoderLast[3] = {0, 0, 0};
   int32_t encoderCount[3] = {0, 0, 0};
   bool hasEncoders = false;
@@ -105,6 +106,7 @@ void applyImuGyro(const protocol::ImuGyro& m) {
   link.imu.gyroRadPerS[2] = static_cast<float>(m.gyroZCdps) * kRadPerCentidegree;
   link.hasImu = true;
   link.isImuNew = true;
+  link.isImuUntaken = true;
 }
 
 void applyEncoders(const protocol::EncoderCounts& m) {
@@ -270,7 +272,10 @@ void endStep() {
 bool Imu::takeSample(drivers::mpu6050::ImuSample& sample) {
   const uint8_t state = SREG;
   cli();
-  const bool isFresh = link.hasImu;
+  // Fresh only once per pair, as the chip's data-ready is: a rig that stops sending IMU frames
+  // leaves the observer with stale samples, which it detects (docs/control.md).
+  const bool isFresh = link.isImuUntaken;
+  link.isImuUntaken = false;
   sample = link.imu;
   SREG = state;
   return isFresh;
