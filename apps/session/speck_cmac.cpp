@@ -1,0 +1,99 @@
+// apps/session/speck_cmac.cpp — Speck64/128 and CMAC (see speck_cmac.hpp).
+// SPDX-License-Identifier: Apache-2.0
+#include "apps/session/speck_cmac.hpp"
+
+namespace session {
+namespace {
+
+constexpr uint8_t kRounds = 27;
+// CMAC's constant R_64 (SP 800-38B 5.3): x^64 + x^4 + x^3 + x + 1.
+constexpr uint8_t kSubkeyPolynomial = 0x1B;
+
+uint32_t loadWord(const uint8_t* bytes) {
+  return static_cast<uint32_t>(bytes[0]) | (static_cast<uint32_t>(bytes[1]) << 8) |
+         (static_cast<uint32_t>(bytes[2]) << 16) | (static_cast<uint32_t>(bytes[3]) << 24);
+}
+
+void storeWord(uint32_t word, uint8_t* bytes) {
+  bytes[0] = static_cast<uint8_t>(word);
+  bytes[1] = static_cast<uint8_t>(word >> 8);
+  bytes[2] = static_cast<uint8_t>(word >> 16);
+  bytes[3] = static_cast<uint8_t>(word >> 24);
+}
+
+// Rotations by whole bytes and by 3: avr-gcc turns the byte rotation into register moves.
+inline uint32_t rotateRight8(uint32_t word) { return (word >> 8) | (word << 24); }
+inline uint32_t rotateLeft3(uint32_t word) { return (word << 3) | (word >> 29); }
+
+// The block as a 64-bit string, byte 0 first (SP 800-38B): shift left by one bit and reduce.
+void doubleSubkey(uint8_t block[kBlockBytes]) {
+  const bool carry = (block[0] & 0x80) != 0;
+  for (uint8_t i = 0; i < kBlockBytes - 1; ++i) {
+    block[i] = static_cast<uint8_t>((block[i] << 1) | (block[i + 1] >> 7));
+  }
+  block[kBlockBytes - 1] = static_cast<uint8_t>(block[kBlockBytes - 1] << 1);
+  if (carry) {
+    block[kBlockBytes - 1] ^= kSubkeyPolynomial;
+  }
+}
+
+}  // namespace
+
+void speckEncrypt(const Key& key, uint8_t block[kBlockBytes]) {
+  uint32_t y = loadWord(block);
+  uint32_t x = loadWord(block + 4);
+  uint32_t roundKey = loadWord(key.bytes);
+  uint32_t l[3] = {loadWord(key.bytes + 4), loadWord(key.bytes + 8), loadWord(key.bytes + 12)};
+  uint8_t slot = 0;  // i mod 3: l[i + 3] replaces l[i]
+  for (uint8_t i = 0; i < kRounds; ++i) {
+    x = (rotateRight8(x) + y) ^ roundKey;
+    y = rotateLeft3(y) ^ x;
+    l[slot] = (roundKey + rotateRight8(l[slot])) ^ i;
+    roundKey = rotateLeft3(roundKey) ^ l[slot];
+    slot = slot == 2 ? 0 : static_cast<uint8_t>(slot + 1);
+  }
+  storeWord(y, block);
+  storeWord(x, block + 4);
+}
+
+void cmac(const Key& key, const uint8_t* message, uint8_t lengthBytes, uint8_t tag[kTagBytes]) {
+  uint8_t subkey[kBlockBytes] = {};
+  speckEncrypt(key, subkey);
+  doubleSubkey(subkey);  // K1
+  const bool isLastComplete = lengthBytes != 0 && lengthBytes % kBlockBytes == 0;
+  if (!isLastComplete) {
+    doubleSubkey(subkey);  // K2
+  }
+  const uint8_t blocks =
+      lengthBytes == 0 ? 1 : static_cast<uint8_t>((lengthBytes + kBlockBytes - 1) / kBlockBytes);
+  for (uint8_t i = 0; i < kBlockBytes; ++i) {
+    tag[i] = 0;
+  }
+  uint16_t offset = 0;
+  for (uint8_t b = 0; b < blocks; ++b) {
+    const bool isLast = b + 1 == blocks;
+    for (uint8_t i = 0; i < kBlockBytes; ++i, ++offset) {
+      uint8_t byte = 0;
+      if (offset < lengthBytes) {
+        byte = message[offset];
+      } else if (offset == lengthBytes) {
+        byte = 0x80;  // padding 10*: only in an incomplete last block
+      }
+      if (isLast) {
+        byte ^= subkey[i];
+      }
+      tag[i] ^= byte;
+    }
+    speckEncrypt(key, tag);
+  }
+}
+
+bool isSameTag(const uint8_t* a, const uint8_t* b) {
+  uint8_t difference = 0;
+  for (uint8_t i = 0; i < kTagBytes; ++i) {
+    difference |= static_cast<uint8_t>(a[i] ^ b[i]);
+  }
+  return difference == 0;
+}
+
+}  // namespace session
