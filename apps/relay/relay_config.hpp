@@ -21,14 +21,14 @@ struct RelayConfig {
 
 enum class ConfigStatus : uint8_t {
   Ok = 0,
-  Blank,           ///< every byte 0xFF (never written)
-  BadMagic,        ///< not a relay configuration
-  BadVersion,      ///< a layout this firmware does not know
-  BadCrc,          ///< damaged
-  BadRna,          ///< RNA 0 or 0xFFFF
-  BadCommand,      ///< a field out of range, or a turn without its geometry
-  KeyNotSet,       ///< all-zero or all-0xFF key
-  StorageError,    ///< the storage refused the read
+  Blank,         ///< every byte 0xFF (never written)
+  BadMagic,      ///< not a relay configuration
+  BadVersion,    ///< a layout this firmware does not know
+  BadCrc,        ///< damaged
+  BadRna,        ///< RNA 0 or 0xFFFF
+  BadCommand,    ///< a field out of range, or a turn without its geometry
+  KeyNotSet,     ///< all-zero or all-0xFF key
+  StorageError,  ///< the storage refused the read
 };
 
 /// Image bytes: 'R' 'N', layout version, payload length, RNA, command (9), flags, key (16),

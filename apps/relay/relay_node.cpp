@@ -28,9 +28,9 @@ UplinkEvent makeEvent(UplinkKind kind, uint32_t nowMs, int8_t rssiDbm) {
 
 void RelayNode::begin(const RelayConfig* config, ConfigStatus status, uint32_t nowMs,
                       UplinkEvent& event) {
-  configStatus_ = config == nullptr ? (status == ConfigStatus::Ok ? ConfigStatus::StorageError
-                                                                  : status)
-                                    : checkConfig(*config);
+  configStatus_ = config == nullptr
+                      ? (status == ConfigStatus::Ok ? ConfigStatus::StorageError : status)
+                      : checkConfig(*config);
   filter_.reset();
   hasRobotPacket_ = false;
   if (configStatus_ == ConfigStatus::Ok) {
@@ -51,18 +51,18 @@ bool RelayNode::pollAdvertiser(uint32_t nowMs, Outgoing& out) {
   if (!isServing() || static_cast<int32_t>(nowMs - nextAdvertiseMs_) < 0) {
     return false;
   }
-  const bool isExchanging =
-      hasRobotPacket_ && nowMs - lastRobotPacketMs_ < kExchangeHoldMs && state_ != RelayState::Advertising;
+  const bool isExchanging = hasRobotPacket_ && nowMs - lastRobotPacketMs_ < kExchangeHoldMs &&
+                            state_ != RelayState::Advertising;
   if (state_ == RelayState::Exchanging && !isExchanging) {
     state_ = RelayState::Advertising;  // the robot went quiet before Done
   }
   jitterState_ = jitterState_ * 1664525u + 1013904223u;  // Numerical Recipes LCG
   const uint32_t jitterMs = (jitterState_ >> 24) % kAdvertiseJitterMs;
-  const uint32_t periodMs =
-      isExchanging ? kExchangeAdvertisePeriodMs : kAdvertisePeriodMs - kAdvertiseJitterMs / 2 + jitterMs;
+  const uint32_t periodMs = isExchanging ? kExchangeAdvertisePeriodMs
+                                         : kAdvertisePeriodMs - kAdvertiseJitterMs / 2 + jitterMs;
   nextAdvertiseMs_ = nowMs + periodMs;
-  const Packet advertisement = session::makePacket(PacketType::Advertisement, config_.rna,
-                                                   session::kBroadcastAddress, advertiseSequence_++);
+  const Packet advertisement = session::makePacket(
+      PacketType::Advertisement, config_.rna, session::kBroadcastAddress, advertiseSequence_++);
   out.length = session::encode(advertisement, out.bytes);
   increment(counters_.advertisements);
   return out.length != 0;
@@ -104,8 +104,7 @@ bool RelayNode::onDetPacket(const uint8_t* bytes, uint8_t length, int8_t rssiDbm
 }
 
 bool RelayNode::onData(const Packet& packet, Outgoing& reply, UplinkEvent& event) {
-  const session::DuplicateVerdict verdict =
-      filter_.accept(packet.bootId, packet.header.sequence);
+  const session::DuplicateVerdict verdict = filter_.accept(packet.bootId, packet.header.sequence);
   event.bootId = packet.bootId;
   event.sequence = packet.header.sequence;
   if (verdict == session::DuplicateVerdict::StaleBoot) {

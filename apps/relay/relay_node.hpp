@@ -38,8 +38,8 @@ enum class RelayState : uint8_t {
 struct RelayCounters {
   session::DecodeCounters decode;
   uint16_t advertisements;
-  uint16_t delivered;      ///< new measurements uplinked
-  uint16_t duplicates;     ///< acknowledged again, not uplinked (TooOld included)
+  uint16_t delivered;   ///< new measurements uplinked
+  uint16_t duplicates;  ///< acknowledged again, not uplinked (TooOld included)
   uint16_t staleBoot;
   uint16_t acksSent;
   uint16_t commandsSent;

@@ -13,44 +13,44 @@
 namespace relay {
 
 enum class UplinkKind : uint8_t {
-  None = 0,       ///< nothing to send
-  Boot,           ///< configuration loaded (or not): config=, state=
-  Data,           ///< a new measurement, acknowledged
-  Duplicate,      ///< a measurement delivered before, acknowledged again, not delivered
-  StaleBoot,      ///< a data packet from an earlier robot boot: dropped
-  Done,           ///< the robot's Done-Transmission, answered with the command
-  Beacon,         ///< the robot's position beacon
-  OutOfService,   ///< the node left service (reason=)
-  InService,      ///< the node is back in service (console)
-  Rejected,       ///< a malformed packet (reason=)
-  ConfigSaved,    ///< a new configuration was written
+  None = 0,      ///< nothing to send
+  Boot,          ///< configuration loaded (or not): config=, state=
+  Data,          ///< a new measurement, acknowledged
+  Duplicate,     ///< a measurement delivered before, acknowledged again, not delivered
+  StaleBoot,     ///< a data packet from an earlier robot boot: dropped
+  Done,          ///< the robot's Done-Transmission, answered with the command
+  Beacon,        ///< the robot's position beacon
+  OutOfService,  ///< the node left service (reason=)
+  InService,     ///< the node is back in service (console)
+  Rejected,      ///< a malformed packet (reason=)
+  ConfigSaved,   ///< a new configuration was written
 };
 
 enum class ServiceReason : uint8_t { Turned = 0, PassedOn, Console, Config };
 
 struct UplinkEvent {
   UplinkKind kind;
-  uint32_t nowMs;                     ///< the relay node's clock
-  int8_t rssiDbm;                     ///< of the packet (packet events)
-  uint16_t bootId;                    ///< Data, Duplicate, StaleBoot, Done, Beacon
-  uint16_t sequence;                  ///< Data, Duplicate, StaleBoot, Done, Beacon
-  session::Measurement record;        ///< Data
-  uint8_t delivered;                  ///< Done
-  uint8_t undelivered;                ///< Done
-  uint32_t counter;                   ///< Done: the command's counter
-  session::RobotActivity activity;    ///< Beacon
-  uint16_t lastRna;                   ///< Beacon
-  uint16_t distanceCm;                ///< Beacon
-  session::DecodeError reason;        ///< Rejected
-  ServiceReason serviceReason;        ///< OutOfService, InService
-  ConfigStatus configStatus;          ///< Boot, ConfigSaved
-  uint8_t state;                      ///< Boot: RelayState
+  uint32_t nowMs;                   ///< the relay node's clock
+  int8_t rssiDbm;                   ///< of the packet (packet events)
+  uint16_t bootId;                  ///< Data, Duplicate, StaleBoot, Done, Beacon
+  uint16_t sequence;                ///< Data, Duplicate, StaleBoot, Done, Beacon
+  session::Measurement record;      ///< Data
+  uint8_t delivered;                ///< Done
+  uint8_t undelivered;              ///< Done
+  uint32_t counter;                 ///< Done: the command's counter
+  session::RobotActivity activity;  ///< Beacon
+  uint16_t lastRna;                 ///< Beacon
+  uint16_t distanceCm;              ///< Beacon
+  session::DecodeError reason;      ///< Rejected
+  ServiceReason serviceReason;      ///< OutOfService, InService
+  ConfigStatus configStatus;        ///< Boot, ConfigSaved
+  uint8_t state;                    ///< Boot: RelayState
 };
 
 /// The line format's version: the first word of every line is "PNU" and this number.
 constexpr uint8_t kUplinkVersion = 1;
-/// A buffer of this many characters holds the longest line (a data line is about 170).
-constexpr uint8_t kUplinkLineCapacity = 200;
+/// A buffer of this many characters holds the longest line (the longest data line is 208).
+constexpr uint8_t kUplinkLineCapacity = 224;
 
 /// Formats `event` of node `rna` as one line (no line ending) into `out`: "PNU1 t_ms=.. rna=..
 /// ev=<kind> ...". Nothing for UplinkKind::None.

@@ -41,15 +41,15 @@ enum class SessionEvent : uint8_t {
 
 struct SessionCounters {
   DecodeCounters decode;
-  uint16_t dataSent;        ///< data transmissions, retries included
+  uint16_t dataSent;  ///< data transmissions, retries included
   uint16_t retransmissions;
-  uint16_t delivered;       ///< records acknowledged (and dropped from the store)
-  uint16_t undelivered;     ///< times a record ran out of attempts in an exchange (kept)
-  uint16_t storeFull;       ///< store() refused a record: the store was full
-  uint16_t staleAcks;       ///< acks for nothing outstanding (late duplicates)
+  uint16_t delivered;    ///< records acknowledged (and dropped from the store)
+  uint16_t undelivered;  ///< times a record ran out of attempts in an exchange (kept)
+  uint16_t storeFull;    ///< store() refused a record: the store was full
+  uint16_t staleAcks;    ///< acks for nothing outstanding (late duplicates)
   uint16_t doneSent;
   uint16_t commandsLost;
-  uint16_t foreign;         ///< valid packets not for the robot (data, done, beacon of others)
+  uint16_t foreign;  ///< valid packets not for the robot (data, done, beacon of others)
 };
 
 class RobotSession {

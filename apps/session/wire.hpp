@@ -41,7 +41,7 @@ constexpr uint8_t kCommandBodyBytes = 9;
 /// The part of a command the MAC covers: header, counter, body.
 constexpr uint8_t kCommandAuthenticatedBytes = kHeaderBytes + 4 + kCommandBodyBytes;  // 20
 constexpr uint8_t kCommandBytes = kCommandAuthenticatedBytes + kTagBytes;             // 28
-constexpr uint8_t kBeaconBytes = kHeaderBytes + 2 + 1 + 2 + 2;                         // 14
+constexpr uint8_t kBeaconBytes = kHeaderBytes + 2 + 1 + 2 + 2;                        // 14
 /// The longest packet: what an outgoing buffer must hold (the link MTU is 125).
 constexpr uint8_t kMaxPacketBytes = kDataBytes;
 
@@ -54,20 +54,20 @@ struct Header {
 
 /// One processed sample (seed paper Algorithm 3): values in each sensor's milli-unit.
 struct Measurement {
-  uint32_t takenMs;                  ///< robot clock when sampled
-  int32_t values[kSensorCount];      ///< analyte, milli-units of the sensor's quantity
-  uint8_t flags;                     ///< bit i: sensor i out of range or failed
+  uint32_t takenMs;              ///< robot clock when sampled
+  int32_t values[kSensorCount];  ///< analyte, milli-units of the sensor's quantity
+  uint8_t flags;                 ///< bit i: sensor i out of range or failed
 };
 
 /// What a command tells the robot: the fields and ranges of the rig's ControlCommand frame
 /// (docs/protocol.md, 0x030), so the robot checks it with takeControlCommandFrame().
 struct MotionCommandBody {
-  uint8_t phase;             ///< robot::MotionPhase, 0..3
-  int16_t speedMmps;         ///< -1500..1500
-  uint8_t turnAngleDeg;      ///< 0..180
-  int16_t turnAzimuthDeg;    ///< -180..180
-  uint16_t pipeDiameterMm;   ///< 0..1023
-  uint8_t turnRadiusEighthD; ///< 0..63
+  uint8_t phase;              ///< robot::MotionPhase, 0..3
+  int16_t speedMmps;          ///< -1500..1500
+  uint8_t turnAngleDeg;       ///< 0..180
+  int16_t turnAzimuthDeg;     ///< -180..180
+  uint16_t pipeDiameterMm;    ///< 0..1023
+  uint8_t turnRadiusEighthD;  ///< 0..63
 };
 
 /// True when every field is within the ControlCommand frame's range (the decoder's check).
@@ -75,36 +75,36 @@ bool isCommandInRange(const MotionCommandBody& command);
 
 /// What the robot is doing, in its beacon.
 enum class RobotActivity : uint8_t {
-  Moving = 0,      ///< travelling towards the next relay node
-  Stopped = 1,     ///< stopped under lastRna, exchanging data
-  Turning = 2,     ///< turning at lastRna
-  Turned = 3,      ///< the turn at lastRna is complete: that node may leave service
-  Failed = 4,      ///< stopped for good (safe reaction): come and find it
+  Moving = 0,   ///< travelling towards the next relay node
+  Stopped = 1,  ///< stopped under lastRna, exchanging data
+  Turning = 2,  ///< turning at lastRna
+  Turned = 3,   ///< the turn at lastRna is complete: that node may leave service
+  Failed = 4,   ///< stopped for good (safe reaction): come and find it
 };
 constexpr uint8_t kRobotActivityCount = 5;
 
 struct Packet {
   Header header;
-  uint16_t bootId;  ///< Data, Ack, Done, Beacon: the robot's boot number (see docs)
-  Measurement record;                  ///< Data
-  uint8_t delivered;                   ///< Done: records acknowledged in this exchange
-  uint8_t undelivered;                 ///< Done: records still held by the robot
-  uint32_t counter;                    ///< Command: the challenge it answers
-  MotionCommandBody command;           ///< Command
-  uint8_t tag[kTagBytes];              ///< Command: CMAC over the first 20 bytes
-  RobotActivity activity;              ///< Beacon
-  uint16_t lastRna;                    ///< Beacon: the relay node last passed or stopped at
-  uint16_t distanceCm;                 ///< Beacon: odometry since lastRna, saturating
+  uint16_t bootId;            ///< Data, Ack, Done, Beacon: the robot's boot number (see docs)
+  Measurement record;         ///< Data
+  uint8_t delivered;          ///< Done: records acknowledged in this exchange
+  uint8_t undelivered;        ///< Done: records still held by the robot
+  uint32_t counter;           ///< Command: the challenge it answers
+  MotionCommandBody command;  ///< Command
+  uint8_t tag[kTagBytes];     ///< Command: CMAC over the first 20 bytes
+  RobotActivity activity;     ///< Beacon
+  uint16_t lastRna;           ///< Beacon: the relay node last passed or stopped at
+  uint16_t distanceCm;        ///< Beacon: odometry since lastRna, saturating
 };
 
 enum class DecodeError : uint8_t {
   None = 0,
-  TooShort,       ///< fewer bytes than a header
-  BadVersion,     ///< high nibble of byte 0 is not kWireVersion
-  UnknownType,    ///< low nibble is no PacketType
-  WrongLength,    ///< length is not the exact length of its type
-  BadAddress,     ///< source or destination not allowed for the type
-  FieldRange,     ///< a body field outside its range
+  TooShort,     ///< fewer bytes than a header
+  BadVersion,   ///< high nibble of byte 0 is not kWireVersion
+  UnknownType,  ///< low nibble is no PacketType
+  WrongLength,  ///< length is not the exact length of its type
+  BadAddress,   ///< source or destination not allowed for the type
+  FieldRange,   ///< a body field outside its range
 };
 constexpr uint8_t kDecodeErrorCount = 7;
 
