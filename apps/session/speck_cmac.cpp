@@ -23,7 +23,11 @@ void storeWord(uint32_t word, uint8_t* bytes) {
 
 // Rotations by whole bytes and by 3: avr-gcc turns the byte rotation into register moves.
 inline uint32_t rotateRight8(uint32_t word) { return (word >> 8) | (word << 24); }
-inline uint32_t rotateLeft3(uint32_t word) { return (word << 3) | (word >> 29); }
+// Three one-bit rotations: avr-gcc turns each into four shift/rotate-through-carry instructions,
+// where a 3-bit shift of a 32-bit word becomes a loop (measured: 15.2 k against 3.1 k cycles per
+// block, docs/radio-session.md).
+inline uint32_t rotateLeft1(uint32_t word) { return (word << 1) | (word >> 31); }
+inline uint32_t rotateLeft3(uint32_t word) { return rotateLeft1(rotateLeft1(rotateLeft1(word))); }
 
 // The block as a 64-bit string, byte 0 first (SP 800-38B): shift left by one bit and reduce.
 void doubleSubkey(uint8_t block[kBlockBytes]) {
