@@ -331,6 +331,53 @@ TEST(RelayNode, DataForAnotherNodeAndMalformedPacketsAreNotAcknowledged) {
   EXPECT_EQ("PNU1 t_ms=0 rna=7 ev=reject reason=too_short rssi_dbm=-62", f.lines.back());
 }
 
+TEST(RelayNode, ARepeatedRecordIsAcknowledgedAgainButUplinkedOnce) {
+  Fixture f;
+  session::RobotSession robot(kKey, 3);
+  robot.store({9, {1, 2, 3, 4, 5}, 0});
+  robot.beginExchange(7, 0);
+  Outgoing data;
+  ASSERT_TRUE(robot.poll(0, data));
+  Outgoing firstAck;
+  Outgoing secondAck;
+  ASSERT_TRUE(f.deliver(data, 0, firstAck));    // this ack is lost on the way
+  ASSERT_TRUE(f.deliver(data, 60, secondAck));  // the retry
+  EXPECT_EQ(0, std::memcmp(firstAck.bytes, secondAck.bytes, firstAck.length));
+  ASSERT_EQ(2u, f.lines.size());
+  EXPECT_NE(std::string::npos, f.lines[0].find("ev=data boot=3 seq=1 "));
+  EXPECT_EQ("PNU1 t_ms=60 rna=7 ev=dup boot=3 seq=1 rssi_dbm=-62", f.lines[1]);
+  EXPECT_EQ(1, f.node.counters().delivered);
+  EXPECT_EQ(1, f.node.counters().duplicates);
+  EXPECT_EQ(2, f.node.counters().acksSent);
+}
+
+TEST(RobotSession, OnlyTheAckOfTheOutstandingRecordCounts) {
+  session::RobotSession robot(kKey, 3);
+  robot.store({9, {1, 2, 3, 4, 5}, 0});
+  robot.beginExchange(7, 0);
+  Outgoing data;
+  ASSERT_TRUE(robot.poll(0, data));  // sequence 1 to node 7
+  auto ack = [](uint16_t source, uint16_t boot, uint16_t sequence) {
+    session::Packet p = session::makePacket(PacketType::Ack, source, 0, sequence);
+    p.bootId = boot;
+    Outgoing out;
+    out.length = session::encode(p, out.bytes);
+    return out;
+  };
+  const Outgoing wrong[] = {ack(8, 3, 1), ack(7, 2, 1), ack(7, 3, 2)};
+  for (const Outgoing& a : wrong)
+    robot.onPacket(a.bytes, a.length, -60, 5);
+  EXPECT_EQ(3, robot.counters().staleAcks);
+  EXPECT_EQ(1, robot.heldRecords());
+  const Outgoing right = ack(7, 3, 1);
+  robot.onPacket(right.bytes, right.length, -60, 5);
+  EXPECT_EQ(0, robot.heldRecords());
+  EXPECT_EQ(1, robot.counters().delivered);
+  robot.onPacket(right.bytes, right.length, -60, 6);  // a late copy
+  EXPECT_EQ(4, robot.counters().staleAcks);
+  EXPECT_EQ(1, robot.counters().delivered);
+}
+
 // The robot keeps retrying: exactly kMaxAttempts transmissions of a record that is never
 // acknowledged, then it is reported undelivered and still held; Done likewise, then CommandLost.
 TEST(RobotSession, RetriesAreBoundedAndTheUndeliveredRecordIsKept) {
