@@ -47,6 +47,11 @@ void RelayNode::begin(const RelayConfig* config, ConfigStatus status, uint32_t n
   event.state = static_cast<uint8_t>(state_);
 }
 
+void RelayNode::reconfigure(const RelayConfig& config, uint32_t nowMs, UplinkEvent& event) {
+  begin(&config, ConfigStatus::Ok, nowMs, event);
+  event.kind = UplinkKind::ConfigSaved;
+}
+
 bool RelayNode::pollAdvertiser(uint32_t nowMs, Outgoing& out) {
   if (!isServing() || static_cast<int32_t>(nowMs - nextAdvertiseMs_) < 0) {
     return false;

@@ -53,6 +53,10 @@ class RelayNode {
   /// in service when it is valid and says so. `event` is the Boot uplink line.
   void begin(const RelayConfig* config, ConfigStatus status, uint32_t nowMs, UplinkEvent& event);
 
+  /// Console `relay save`: starts again on `config` (already written to storage) as begin()
+  /// does; `event` is the config_saved line.
+  void reconfigure(const RelayConfig& config, uint32_t nowMs, UplinkEvent& event);
+
   /// AAT task run: true with `out` (an advertisement) when one is due.
   bool pollAdvertiser(uint32_t nowMs, session::Outgoing& out);
 

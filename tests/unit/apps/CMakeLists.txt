@@ -10,3 +10,10 @@ pipenav_add_gtest(apps_session_test SOURCES session/session_test.cpp
 
 pipenav_add_gtest(apps_relay_test SOURCES relay/relay_test.cpp
   LIBRARIES pipenav_apps_relay pipenav_apps_session pipenav_apps_common)
+
+# The relay node's logic over avr::Eeprom and the robot's session, linked for the ATmega2560.
+pipenav_add_avr_compile_test(relay_session_avr_link LINK
+  SOURCES tests/compile/relay_avr.cpp apps/relay/relay_node.cpp apps/relay/relay_config.cpp
+          apps/relay/relay_console.cpp apps/relay/uplink.cpp apps/session/speck_cmac.cpp
+          apps/session/wire.cpp apps/session/command_auth.cpp apps/session/robot_session.cpp
+          apps/common/text_buffer.cpp apps/common/line_reader.cpp drivers/avr/eeprom.cpp)

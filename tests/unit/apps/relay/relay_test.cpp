@@ -158,6 +158,13 @@ TEST(RelayNode, BlankOrCorruptEepromGivesASilentUnconfiguredNode) {
     UplinkEvent ignored;
     node.setInService(true, 200, ignored);
     EXPECT_EQ(RelayState::Unconfigured, node.state());
+    // Configured over the console: saved, then the node starts on it.
+    const RelayConfig fixed = validConfig(7);
+    ASSERT_TRUE(store.save(fixed));
+    node.reconfigure(fixed, 300, event);
+    EXPECT_EQ(RelayState::Advertising, node.state());
+    EXPECT_EQ("PNU1 t_ms=300 rna=7 ev=config_saved config=ok", lineOf(event, node.config().rna));
+    EXPECT_TRUE(node.pollAdvertiser(300, out));
   }
 }
 
