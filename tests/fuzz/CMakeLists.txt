@@ -3,11 +3,12 @@
 # source is linked with replay_main.cpp as fuzz_NAME_replay and ctest runs it on the seed corpus
 # (corpus/NAME) and the regression inputs of found crashes (regressions/NAME).
 # SPDX-License-Identifier: Apache-2.0
-set(PIPENAV_FUZZ_TARGETS frame_codec console cc1200_rx scenario)
+set(PIPENAV_FUZZ_TARGETS frame_codec console cc1200_rx scenario radio_session)
 set(fuzz_libs_frame_codec pipenav_link)
 set(fuzz_libs_console pipenav_apps_robot)
 set(fuzz_libs_cc1200_rx pipenav_drivers_host)
 set(fuzz_libs_scenario pipenav_world)
+set(fuzz_libs_radio_session pipenav_apps_relay pipenav_apps_session pipenav_apps_common)
 
 foreach(name ${PIPENAV_FUZZ_TARGETS})
   if(PIPENAV_FUZZ)
