@@ -181,7 +181,10 @@ SessionEvent RobotSession::onPacket(const uint8_t* bytes, uint8_t length, int8_t
 
 bool RobotSession::makeBeacon(RobotActivity activity, uint16_t lastRna, uint16_t distanceCm,
                               Outgoing& out) {
-  Packet beacon = makePacket(PacketType::Beacon, kRobotAddress, kBroadcastAddress, takeSequence());
+  // Beacons count on their own: a failed robot beaconing for hours must not run the data and
+  // challenge sequence towards its wrap.
+  Packet beacon =
+      makePacket(PacketType::Beacon, kRobotAddress, kBroadcastAddress, beaconSequence_++);
   beacon.bootId = bootId_;
   beacon.activity = activity;
   beacon.lastRna = lastRna;

@@ -108,6 +108,7 @@ class RobotSession {
   uint32_t sentAtMs_ = 0;
   uint16_t bootId_;
   uint16_t nextSequence_ = 1;
+  uint16_t beaconSequence_ = 0;
   uint16_t relayRna_ = 0;
   uint16_t doneSequence_ = 0;
   uint16_t advertisedRna_ = 0;

@@ -358,6 +358,28 @@ TEST(RelayNode, ARepeatedRecordIsAcknowledgedAgainButUplinkedOnce) {
   EXPECT_EQ(2, f.node.counters().acksSent);
 }
 
+// The robot restarts under the node: its new boot number makes sequence 1 new again. Had it
+// restarted with the same boot number (not kept in EEPROM), the node would take the new record
+// for the old one: the reason the boot number must persist.
+TEST(RelayNode, ARobotRebootUnderTheNodeIsNotADuplicate) {
+  Fixture f;
+  Outgoing out;
+  Outgoing reply;
+  for (uint16_t boot : {1, 2, 2}) {
+    session::RobotSession robot(kKey, boot);
+    robot.store({boot, {boot, 0, 0, 0, 0}, 0});
+    robot.beginExchange(7, 0);
+    ASSERT_TRUE(robot.poll(0, out));
+    ASSERT_TRUE(f.deliver(out, 0, reply));
+    EXPECT_EQ(session::SessionEvent::None, robot.onPacket(reply.bytes, reply.length, -60, 0));
+    EXPECT_EQ(0, robot.heldRecords()) << "acknowledged";
+  }
+  ASSERT_EQ(3u, f.lines.size());
+  EXPECT_NE(std::string::npos, f.lines[0].find("ev=data boot=1 seq=1 "));
+  EXPECT_NE(std::string::npos, f.lines[1].find("ev=data boot=2 seq=1 "));
+  EXPECT_NE(std::string::npos, f.lines[2].find("ev=dup boot=2 seq=1 "));
+}
+
 TEST(RobotSession, OnlyTheAckOfTheOutstandingRecordCounts) {
   session::RobotSession robot(kKey, 3);
   robot.store({9, {1, 2, 3, 4, 5}, 0});
