@@ -9,6 +9,20 @@ namespace {
 
 constexpr uint8_t kMaxWords = 7;
 
+// `word` is `keyword` (kept in flash: the relay image has 200 B for constants in SRAM).
+bool isWord(const char* word, kernel::FlashString keyword) {
+  const char* expected = keyword.address;
+  for (;; ++word, ++expected) {
+    const char c = kernel::progmemRead(expected);
+    if (*word != c) {
+      return false;
+    }
+    if (c == '\0') {
+      return true;
+    }
+  }
+}
+
 // An integer in min..max (optional '-', at most 6 digits); otherwise an error naming `what`.
 bool parseInteger(const char* word, int32_t min, int32_t max, kernel::FlashString what,
                   common::TextBuffer& reply, int32_t& value) {
@@ -23,14 +37,20 @@ bool parseInteger(const char* word, int32_t min, int32_t max, kernel::FlashStrin
     parsed = parsed * 10 + (*at - '0');
   }
   if (digits == 0 || digits > 6 || *at != '\0') {
-    reply.append(PN_FLASH_STRING("error: ")).append(what).append(" '").append(word);
+    reply.append(PN_FLASH_STRING("error: "))
+        .append(what)
+        .append(PN_FLASH_STRING(" '"))
+        .append(word);
     reply.append(PN_FLASH_STRING("' is not an integer"));
     return false;
   }
   parsed = isNegative ? -parsed : parsed;
   if (parsed < min || parsed > max) {
     reply.append(PN_FLASH_STRING("error: ")).append(what).append(' ').append(word);
-    reply.append(PN_FLASH_STRING(" is outside ")).appendSigned(min).append("..").appendSigned(max);
+    reply.append(PN_FLASH_STRING(" is outside "))
+        .appendSigned(min)
+        .append(PN_FLASH_STRING(".."))
+        .appendSigned(max);
     return false;
   }
   value = parsed;
@@ -75,12 +95,12 @@ ConsoleAction runCommand(const char* const* words, uint8_t count, RelayConfig& d
                          common::TextBuffer& reply) {
   session::MotionCommandBody next = {};
   const char* verb = words[0];
-  if (common::isSameText(verb, "idle") || common::isSameText(verb, "hold")) {
+  if (isWord(verb, PN_FLASH_STRING("idle")) || isWord(verb, PN_FLASH_STRING("hold"))) {
     if (!expectWords(count, 1, PN_FLASH_STRING("relay cmd idle|hold"), reply)) {
       return ConsoleAction::None;
     }
-    next.phase = common::isSameText(verb, "idle") ? 0 : 2;
-  } else if (common::isSameText(verb, "track")) {
+    next.phase = isWord(verb, PN_FLASH_STRING("idle")) ? 0 : 2;
+  } else if (isWord(verb, PN_FLASH_STRING("track"))) {
     int32_t speed = 0;
     if (!expectWords(count, 2, PN_FLASH_STRING("relay cmd track <mm/s>"), reply) ||
         !parseInteger(words[1], -1500, 1500, PN_FLASH_STRING("speed"), reply, speed)) {
@@ -88,7 +108,7 @@ ConsoleAction runCommand(const char* const* words, uint8_t count, RelayConfig& d
     }
     next.phase = 1;
     next.speedMmps = static_cast<int16_t>(speed);
-  } else if (common::isSameText(verb, "turn")) {
+  } else if (isWord(verb, PN_FLASH_STRING("turn"))) {
     int32_t angle = 0;
     int32_t azimuth = 0;
     int32_t diameter = 0;
@@ -137,12 +157,15 @@ bool parseKey(const char* text, session::Key& key) {
 ConsoleAction runConsoleCommand(char* line, RelayConfig& draft, common::TextBuffer& reply) {
   const char* words[kMaxWords] = {};
   const uint8_t count = common::splitWords(line, words, kMaxWords);
-  if (count == 0 || !common::isSameText(words[0], "relay")) {
-    reply.append(PN_FLASH_STRING("error: unknown command '")).append(count == 0 ? "" : words[0]);
+  if (count == 0 || !isWord(words[0], PN_FLASH_STRING("relay"))) {
+    reply.append(PN_FLASH_STRING("error: unknown command '"));
+    if (count != 0) {
+      reply.append(words[0]);
+    }
     reply.append(PN_FLASH_STRING("' (commands: relay rna|cmd|key|save|service)"));
     return ConsoleAction::None;
   }
-  if (count > kMaxWords - 1 && !common::isSameText(words[1], "cmd")) {
+  if (count > kMaxWords - 1 && !isWord(words[1], PN_FLASH_STRING("cmd"))) {
     reply.append(PN_FLASH_STRING("error: too many words"));
     return ConsoleAction::None;
   }
@@ -151,7 +174,7 @@ ConsoleAction runConsoleCommand(char* line, RelayConfig& draft, common::TextBuff
     return ConsoleAction::Show;
   }
   const char* verb = words[1];
-  if (common::isSameText(verb, "rna")) {
+  if (isWord(verb, PN_FLASH_STRING("rna"))) {
     int32_t rna = 0;
     if (!expectWords(count, 3, PN_FLASH_STRING("relay rna <1..65534>"), reply) ||
         !parseInteger(words[2], 1, 65534, PN_FLASH_STRING("rna"), reply, rna)) {
@@ -161,14 +184,14 @@ ConsoleAction runConsoleCommand(char* line, RelayConfig& draft, common::TextBuff
     appendDraft(draft, reply);
     return ConsoleAction::Edited;
   }
-  if (common::isSameText(verb, "cmd")) {
+  if (isWord(verb, PN_FLASH_STRING("cmd"))) {
     if (count < 3 || count > kMaxWords) {
       reply.append(PN_FLASH_STRING("error: usage: relay cmd idle|hold|track|turn ..."));
       return ConsoleAction::None;
     }
     return runCommand(words + 2, static_cast<uint8_t>(count - 2), draft, reply);
   }
-  if (common::isSameText(verb, "key")) {
+  if (isWord(verb, PN_FLASH_STRING("key"))) {
     if (!expectWords(count, 3, PN_FLASH_STRING("relay key <32 hex digits>"), reply)) {
       return ConsoleAction::None;
     }
@@ -179,7 +202,7 @@ ConsoleAction runConsoleCommand(char* line, RelayConfig& draft, common::TextBuff
     reply.append(PN_FLASH_STRING("ok key set"));  // never echoed
     return ConsoleAction::Edited;
   }
-  if (common::isSameText(verb, "save")) {
+  if (isWord(verb, PN_FLASH_STRING("save"))) {
     if (!expectWords(count, 2, PN_FLASH_STRING("relay save"), reply)) {
       return ConsoleAction::None;
     }
@@ -192,14 +215,14 @@ ConsoleAction runConsoleCommand(char* line, RelayConfig& draft, common::TextBuff
     reply.append(PN_FLASH_STRING("ok saving"));
     return ConsoleAction::Save;
   }
-  if (common::isSameText(verb, "service")) {
-    const bool isOn = count == 3 && common::isSameText(words[2], "on");
-    const bool isOff = count == 3 && common::isSameText(words[2], "off");
+  if (isWord(verb, PN_FLASH_STRING("service"))) {
+    const bool isOn = count == 3 && isWord(words[2], PN_FLASH_STRING("on"));
+    const bool isOff = count == 3 && isWord(words[2], PN_FLASH_STRING("off"));
     if (!isOn && !isOff) {
       reply.append(PN_FLASH_STRING("error: usage: relay service on|off"));
       return ConsoleAction::None;
     }
-    reply.append(PN_FLASH_STRING("ok service ")).append(isOn ? "on" : "off");
+    reply.append(isOn ? PN_FLASH_STRING("ok service on") : PN_FLASH_STRING("ok service off"));
     return isOn ? ConsoleAction::ServiceOn : ConsoleAction::ServiceOff;
   }
   reply.append(PN_FLASH_STRING("error: unknown relay command '")).append(verb);

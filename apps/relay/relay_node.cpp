@@ -35,10 +35,12 @@ void RelayNode::begin(const RelayConfig* config, ConfigStatus status, uint32_t n
   hasRobotPacket_ = false;
   if (configStatus_ == ConfigStatus::Ok) {
     config_ = *config;
+    key_.setKey(config_.key);
     state_ = config_.isInServiceAtBoot ? RelayState::Advertising : RelayState::OutOfService;
     jitterState_ = 0x9E3779B9u ^ config_.rna;  // per-node sequence of periods
   } else {
     config_ = RelayConfig{};
+    key_ = session::CmacKey();
     state_ = RelayState::Unconfigured;
   }
   nextAdvertiseMs_ = nowMs;
@@ -138,7 +140,7 @@ bool RelayNode::onDone(const Packet& packet, Outgoing& reply, UplinkEvent& event
                                        packet.header.sequence);
   command.counter = session::challengeOf(packet.bootId, packet.header.sequence);
   command.command = config_.command;
-  reply.length = session::encodeSignedCommand(config_.key, command, reply.bytes);
+  reply.length = session::encodeSignedCommand(key_, command, reply.bytes);
   state_ = RelayState::CommandSent;
   increment(counters_.commandsSent);
   event.kind = UplinkKind::Done;

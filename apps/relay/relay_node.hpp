@@ -10,6 +10,7 @@
 #include "apps/relay/relay_config.hpp"
 #include "apps/relay/uplink.hpp"
 #include "apps/session/duplicate_filter.hpp"
+#include "apps/session/speck_cmac.hpp"
 #include "apps/session/wire.hpp"
 
 namespace relay {
@@ -86,11 +87,12 @@ class RelayNode {
   void onBeacon(const session::Packet& packet, uint32_t nowMs, UplinkEvent& event);
 
   RelayConfig config_ = {};
+  session::CmacKey key_;  // config_.key expanded
   session::DuplicateFilter filter_;
   RelayCounters counters_ = {};
   uint32_t nextAdvertiseMs_ = 0;
   uint32_t lastRobotPacketMs_ = 0;
-  uint32_t jitterState_ = 1;
+  uint32_t jitterState_ = 0;
   uint16_t advertiseSequence_ = 0;
   ConfigStatus configStatus_ = ConfigStatus::Blank;
   RelayState state_ = RelayState::Unconfigured;

@@ -20,6 +20,14 @@ bool isSameBody(const MotionCommandBody& a, const MotionCommandBody& b) {
 }  // namespace
 
 uint8_t encodeSignedCommand(const Key& key, Packet& command, uint8_t* out) {
+  return encodeSignedCommand(CmacKey(key), command, out);
+}
+
+bool hasValidTag(const Key& key, const Packet& command) {
+  return hasValidTag(CmacKey(key), command);
+}
+
+uint8_t encodeSignedCommand(const CmacKey& key, Packet& command, uint8_t* out) {
   if (command.header.type != PacketType::Command) {
     return 0;
   }
@@ -27,20 +35,20 @@ uint8_t encodeSignedCommand(const Key& key, Packet& command, uint8_t* out) {
   if (length != kCommandBytes) {
     return 0;
   }
-  cmac(key, out, kCommandAuthenticatedBytes, command.tag);
+  key.mac(out, kCommandAuthenticatedBytes, command.tag);
   for (uint8_t i = 0; i < kTagBytes; ++i) {
     out[kCommandAuthenticatedBytes + i] = command.tag[i];
   }
   return length;
 }
 
-bool hasValidTag(const Key& key, const Packet& command) {
+bool hasValidTag(const CmacKey& key, const Packet& command) {
   uint8_t bytes[kMaxPacketBytes];
   if (command.header.type != PacketType::Command || encode(command, bytes) != kCommandBytes) {
     return false;
   }
   uint8_t expected[kTagBytes];
-  cmac(key, bytes, kCommandAuthenticatedBytes, expected);
+  key.mac(bytes, kCommandAuthenticatedBytes, expected);
   return isSameTag(expected, command.tag);
 }
 

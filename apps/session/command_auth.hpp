@@ -19,9 +19,12 @@ inline uint32_t challengeOf(uint16_t bootId, uint16_t sequence) {
 
 /// Encodes a Command packet with its CMAC tag filled in. Returns the length (kCommandBytes), or
 /// 0 when a field is out of range.
+uint8_t encodeSignedCommand(const CmacKey& key, Packet& command, uint8_t* out);
+/// The same with the key expanded on the stack for this call (tests, tools).
 uint8_t encodeSignedCommand(const Key& key, Packet& command, uint8_t* out);
 
 /// True when a decoded Command packet's tag is the CMAC of its first 20 bytes under `key`.
+bool hasValidTag(const CmacKey& key, const Packet& command);
 bool hasValidTag(const Key& key, const Packet& command);
 
 enum class CommandVerdict : uint8_t {
@@ -64,7 +67,7 @@ class CommandVerifier {
   uint32_t lastAcceptedCounter() const { return lastAccepted_; }
 
  private:
-  Key key_;
+  CmacKey key_;
   uint32_t lastAccepted_;
   uint32_t challenge_ = 0;
   uint16_t expectedRna_ = 0;

@@ -5,7 +5,6 @@
 namespace session {
 namespace {
 
-constexpr uint8_t kRounds = 27;
 // CMAC's constant R_64 (SP 800-38B 5.3): x^64 + x^4 + x^3 + x + 1.
 constexpr uint8_t kSubkeyPolynomial = 0x1B;
 
@@ -49,7 +48,7 @@ void speckEncrypt(const Key& key, uint8_t block[kBlockBytes]) {
   uint32_t roundKey = loadWord(key.bytes);
   uint32_t l[3] = {loadWord(key.bytes + 4), loadWord(key.bytes + 8), loadWord(key.bytes + 12)};
   uint8_t slot = 0;  // i mod 3: l[i + 3] replaces l[i]
-  for (uint8_t i = 0; i < kRounds; ++i) {
+  for (uint8_t i = 0; i < kSpeckRounds; ++i) {
     x = (rotateRight8(x) + y) ^ roundKey;
     y = rotateLeft3(y) ^ x;
     l[slot] = (roundKey + rotateRight8(l[slot])) ^ i;
@@ -60,14 +59,32 @@ void speckEncrypt(const Key& key, uint8_t block[kBlockBytes]) {
   storeWord(x, block + 4);
 }
 
-void cmac(const Key& key, const uint8_t* message, uint8_t lengthBytes, uint8_t tag[kTagBytes]) {
-  uint8_t subkey[kBlockBytes] = {};
-  speckEncrypt(key, subkey);
-  doubleSubkey(subkey);  // K1
-  const bool isLastComplete = lengthBytes != 0 && lengthBytes % kBlockBytes == 0;
-  if (!isLastComplete) {
-    doubleSubkey(subkey);  // K2
+namespace {
+
+struct OnTheFlyCipher {
+  const Key& key;
+  void encrypt(uint8_t block[kBlockBytes]) const { speckEncrypt(key, block); }
+};
+
+// L = E(0); K1 = L * x; K2 = K1 * x (SP 800-38B 6.1).
+template <typename Cipher>
+void deriveSubkeys(const Cipher& cipher, uint8_t k1[kBlockBytes], uint8_t k2[kBlockBytes]) {
+  for (uint8_t i = 0; i < kBlockBytes; ++i) {
+    k1[i] = 0;
   }
+  cipher.encrypt(k1);
+  doubleSubkey(k1);
+  for (uint8_t i = 0; i < kBlockBytes; ++i) {
+    k2[i] = k1[i];
+  }
+  doubleSubkey(k2);
+}
+
+template <typename Cipher>
+void cmacWith(const Cipher& cipher, const uint8_t k1[kBlockBytes], const uint8_t k2[kBlockBytes],
+              const uint8_t* message, uint8_t lengthBytes, uint8_t tag[kTagBytes]) {
+  const bool isLastComplete = lengthBytes != 0 && lengthBytes % kBlockBytes == 0;
+  const uint8_t* subkey = isLastComplete ? k1 : k2;
   const uint8_t blocks =
       lengthBytes == 0 ? 1 : static_cast<uint8_t>((lengthBytes + kBlockBytes - 1) / kBlockBytes);
   for (uint8_t i = 0; i < kBlockBytes; ++i) {
@@ -88,8 +105,46 @@ void cmac(const Key& key, const uint8_t* message, uint8_t lengthBytes, uint8_t t
       }
       tag[i] ^= byte;
     }
-    speckEncrypt(key, tag);
+    cipher.encrypt(tag);
   }
+}
+
+}  // namespace
+
+void cmac(const Key& key, const uint8_t* message, uint8_t lengthBytes, uint8_t tag[kTagBytes]) {
+  const OnTheFlyCipher cipher = {key};
+  uint8_t k1[kBlockBytes];
+  uint8_t k2[kBlockBytes];
+  deriveSubkeys(cipher, k1, k2);
+  cmacWith(cipher, k1, k2, message, lengthBytes, tag);
+}
+
+void CmacKey::setKey(const Key& key) {
+  uint32_t roundKey = loadWord(key.bytes);
+  uint32_t l[3] = {loadWord(key.bytes + 4), loadWord(key.bytes + 8), loadWord(key.bytes + 12)};
+  uint8_t slot = 0;
+  for (uint8_t i = 0; i < kSpeckRounds; ++i) {
+    roundKeys_[i] = roundKey;
+    l[slot] = (roundKey + rotateRight8(l[slot])) ^ i;
+    roundKey = rotateLeft3(roundKey) ^ l[slot];
+    slot = slot == 2 ? 0 : static_cast<uint8_t>(slot + 1);
+  }
+  deriveSubkeys(*this, k1_, k2_);
+}
+
+void CmacKey::encrypt(uint8_t block[kBlockBytes]) const {
+  uint32_t y = loadWord(block);
+  uint32_t x = loadWord(block + 4);
+  for (uint8_t i = 0; i < kSpeckRounds; ++i) {
+    x = (rotateRight8(x) + y) ^ roundKeys_[i];
+    y = rotateLeft3(y) ^ x;
+  }
+  storeWord(y, block);
+  storeWord(x, block + 4);
+}
+
+void CmacKey::mac(const uint8_t* message, uint8_t lengthBytes, uint8_t tag[kTagBytes]) const {
+  cmacWith(*this, k1_, k2_, message, lengthBytes, tag);
 }
 
 bool isSameTag(const uint8_t* a, const uint8_t* b) {

@@ -1,7 +1,7 @@
 // tests/target/avr/session_bench_image.cpp — the radio session's costs in simavr for scripts/bench
-// and docs/radio-session.md: Speck64/128 on one block, the CMAC of a motion command, the
-// robot's whole verification of one (encode again, CMAC, compare) and a decode, in cycles of
-// Timer1 at 16 MHz.
+// and docs/radio-session.md: Speck64/128 on one block, the CMAC of a motion command with round
+// keys on the fly and with the key expanded once (CmacKey), the robot's whole verification of
+// one (encode again, CMAC, compare) and a decode, in cycles of Timer1 at 16 MHz.
 // SPDX-License-Identifier: Apache-2.0
 #include <avr/io.h>
 
@@ -15,6 +15,9 @@ volatile uint16_t pnSpeckBlockCycles = 0;
 volatile uint16_t pnCmacCommandCycles = 0;
 volatile uint16_t pnVerifyCommandCycles = 0;
 volatile uint16_t pnDecodeCommandCycles = 0;
+volatile uint16_t pnExpandKeyCycles = 0;            // CmacKey::setKey: round keys and subkeys
+volatile uint16_t pnExpandedCmacCommandCycles = 0;  // CmacKey::mac of a command
+volatile uint16_t pnExpandedVerifyCommandCycles = 0;
 volatile uint8_t pnSessionBenchOk = 0;  // 1 when the Speck vector matched and the tag verified
 
 namespace {
@@ -51,7 +54,23 @@ int main() {
   start = TCNT1;
   const bool isTagOk = session::hasValidTag(kKey, decoded);
   pnVerifyCommandCycles = static_cast<uint16_t>(TCNT1 - start);
-  pnSessionBenchOk = isVectorOk && isTagOk && error == session::DecodeError::None ? 1 : 0;
+
+  session::CmacKey expanded;
+  start = TCNT1;
+  expanded.setKey(kKey);
+  pnExpandKeyCycles = static_cast<uint16_t>(TCNT1 - start);
+  uint8_t expandedTag[session::kTagBytes];
+  start = TCNT1;
+  expanded.mac(bytes, session::kCommandAuthenticatedBytes, expandedTag);
+  pnExpandedCmacCommandCycles = static_cast<uint16_t>(TCNT1 - start);
+  start = TCNT1;
+  const bool isExpandedTagOk = session::hasValidTag(expanded, decoded);
+  pnExpandedVerifyCommandCycles = static_cast<uint16_t>(TCNT1 - start);
+  pnSessionBenchOk = isVectorOk && isTagOk && isExpandedTagOk &&
+                             session::isSameTag(tag, expandedTag) &&
+                             error == session::DecodeError::None
+                         ? 1
+                         : 0;
   for (;;) {
   }
 }

@@ -79,6 +79,23 @@ TEST(Cmac, MatchesTheStandardWrittenOutForEveryLength) {
   }
 }
 
+TEST(Cmac, TheExpandedKeyGivesTheSameBlocksAndTags) {
+  const CmacKey expanded(kGuideKey);
+  uint8_t block[8] = {0x2d, 0x43, 0x75, 0x74, 0x74, 0x65, 0x72, 0x3b};
+  expanded.encrypt(block);
+  const uint8_t expected[8] = {0x8b, 0x02, 0x4e, 0x45, 0x48, 0xa5, 0x6f, 0x8c};
+  EXPECT_EQ(0, std::memcmp(block, expected, 8));
+  std::mt19937 random(11);
+  for (int length = 0; length <= 40; ++length) {
+    std::vector<uint8_t> message(length);
+    for (auto& b : message)
+      b = static_cast<uint8_t>(random());
+    uint8_t tag[8];
+    expanded.mac(message.data(), static_cast<uint8_t>(length), tag);
+    EXPECT_EQ(referenceCmac(kGuideKey, message), toWord(tag)) << "length " << length;
+  }
+}
+
 TEST(Cmac, EveryMessageBitAndKeyBitChangesTheTag) {
   uint8_t message[20] = {};
   uint8_t base[8];
