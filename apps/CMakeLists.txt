@@ -9,7 +9,7 @@ pipenav_firmware_library(pipenav_apps_common
 # (docs/relay.md): pure, no board.
 pipenav_firmware_library(pipenav_apps_session
   SOURCES session/speck_cmac.cpp session/wire.cpp session/command_auth.cpp
-          session/robot_session.cpp
+          session/robot_session.cpp session/boot_counter.cpp
   LIBRARIES pipenav_kernel)
 
 pipenav_firmware_library(pipenav_apps_relay

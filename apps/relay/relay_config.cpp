@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "apps/relay/relay_config.hpp"
 
+#include "apps/session/boot_counter.hpp"
+
 namespace relay {
 namespace {
 
@@ -26,18 +28,6 @@ void store16(uint16_t value, uint8_t* out) {
 }
 
 }  // namespace
-
-uint16_t crc16Ccitt(const uint8_t* bytes, uint16_t length) {
-  uint16_t crc = 0xFFFF;
-  for (uint16_t i = 0; i < length; ++i) {
-    crc ^= static_cast<uint16_t>(bytes[i]) << 8;
-    for (uint8_t bit = 0; bit < 8; ++bit) {
-      crc = (crc & 0x8000) != 0 ? static_cast<uint16_t>((crc << 1) ^ 0x1021)
-                                : static_cast<uint16_t>(crc << 1);
-    }
-  }
-  return crc;
-}
 
 ConfigStatus checkConfig(const RelayConfig& config) {
   if (!session::isRelayAddress(config.rna)) {
@@ -78,7 +68,7 @@ void encodeConfig(const RelayConfig& config, uint8_t image[kConfigImageBytes]) {
   for (uint8_t i = 0; i < session::kKeyBytes; ++i) {
     image[16 + i] = config.key.bytes[i];
   }
-  store16(crc16Ccitt(image, kConfigImageBytes - 2), image + kConfigImageBytes - 2);
+  store16(session::crc16Ccitt(image, kConfigImageBytes - 2), image + kConfigImageBytes - 2);
 }
 
 ConfigStatus decodeConfig(const uint8_t image[kConfigImageBytes], RelayConfig& config) {
@@ -95,7 +85,7 @@ ConfigStatus decodeConfig(const uint8_t image[kConfigImageBytes], RelayConfig& c
   if (image[2] != kConfigLayoutVersion || image[3] != kPayloadBytes) {
     return ConfigStatus::BadVersion;
   }
-  if (crc16Ccitt(image, kConfigImageBytes - 2) != load16(image + kConfigImageBytes - 2)) {
+  if (session::crc16Ccitt(image, kConfigImageBytes - 2) != load16(image + kConfigImageBytes - 2)) {
     return ConfigStatus::BadCrc;
   }
   RelayConfig decoded = {};

@@ -32,7 +32,7 @@ enum class ConfigStatus : uint8_t {
 };
 
 /// Image bytes: 'R' 'N', layout version, payload length, RNA, command (9), flags, key (16),
-/// CRC-16/CCITT-FALSE over all bytes before it (little-endian).
+/// CRC-16/CCITT-FALSE (session::crc16Ccitt) over all bytes before it (little-endian).
 constexpr uint8_t kConfigLayoutVersion = 1;
 constexpr uint8_t kConfigImageBytes = 34;
 /// Where the image lives: the relay image uses no other EEPROM.
@@ -44,8 +44,6 @@ ConfigStatus checkConfig(const RelayConfig& config);
 void encodeConfig(const RelayConfig& config, uint8_t image[kConfigImageBytes]);
 /// Reads an image; `config` is set only when the result is Ok.
 ConfigStatus decodeConfig(const uint8_t image[kConfigImageBytes], RelayConfig& config);
-/// CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF): "123456789" gives 0x29B1.
-uint16_t crc16Ccitt(const uint8_t* bytes, uint16_t length);
 /// Short name for the console and the uplink ("ok", "blank", "bad_crc", ...).
 kernel::FlashString configStatusName(ConfigStatus status);
 

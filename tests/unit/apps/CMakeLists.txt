@@ -16,4 +16,5 @@ pipenav_add_avr_compile_test(relay_session_avr_link LINK
   SOURCES tests/compile/relay_avr.cpp apps/relay/relay_node.cpp apps/relay/relay_config.cpp
           apps/relay/relay_console.cpp apps/relay/uplink.cpp apps/session/speck_cmac.cpp
           apps/session/wire.cpp apps/session/command_auth.cpp apps/session/robot_session.cpp
+          apps/session/boot_counter.cpp
           apps/common/text_buffer.cpp apps/common/line_reader.cpp drivers/avr/eeprom.cpp)

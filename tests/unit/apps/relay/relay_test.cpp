@@ -63,11 +63,6 @@ std::string lineOf(const UplinkEvent& event, uint16_t rna) {
 
 // --- configuration ---
 
-TEST(RelayConfig, Crc16IsCcittFalse) {
-  const uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
-  EXPECT_EQ(0x29B1, crc16Ccitt(check, 9));
-}
-
 TEST(RelayConfig, RoundTripsThroughStorage) {
   RamEeprom eeprom;
   ConfigStore<RamEeprom> store(eeprom);

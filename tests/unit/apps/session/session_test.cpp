@@ -3,10 +3,12 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <vector>
 
+#include "apps/session/boot_counter.hpp"
 #include "apps/session/command_auth.hpp"
 #include "apps/session/duplicate_filter.hpp"
 #include "apps/session/robot_session.hpp"
@@ -397,6 +399,99 @@ TEST(CommandVerifier, AfterARebootTheOldBootsCommandsAreReplays) {
   EXPECT_EQ(CommandVerdict::Replayed, after.verify(recorded));
   after.expect(7, challengeOf(5, 3));
   EXPECT_EQ(CommandVerdict::Replayed, after.verify(recorded));
+}
+
+// --- boot counter ---
+
+TEST(BootCounter, Crc16IsCcittFalse) {
+  const uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+  EXPECT_EQ(0x29B1, crc16Ccitt(check, 9));
+}
+
+struct RamEeprom {
+  std::vector<uint8_t> bytes = std::vector<uint8_t>(64, 0xFF);
+  bool isRefusing = false;
+  bool read(uint16_t address, uint8_t* out, uint16_t length) {
+    if (isRefusing || address + length > bytes.size())
+      return false;
+    std::memcpy(out, &bytes[address], length);
+    return true;
+  }
+  bool update(uint16_t address, const uint8_t* data, uint16_t length) {
+    if (isRefusing || address + length > bytes.size())
+      return false;
+    std::memcpy(&bytes[address], data, length);
+    return true;
+  }
+};
+
+TEST(BootCounter, CountsUpOverRestartsAlternatingSlots) {
+  RamEeprom eeprom;
+  uint16_t boot = 0;
+  {
+    BootCounter<RamEeprom> counter(eeprom, 8);
+    EXPECT_EQ(BootCounterStatus::FirstBoot, counter.advance(boot));
+    EXPECT_EQ(1, boot);
+  }
+  for (uint16_t expected = 2; expected <= 5; ++expected) {
+    BootCounter<RamEeprom> counter(eeprom, 8);  // a restart: a fresh object over the same EEPROM
+    EXPECT_EQ(BootCounterStatus::Advanced, counter.advance(boot));
+    EXPECT_EQ(expected, boot);
+  }
+  EXPECT_EQ('B', eeprom.bytes[8]);
+  EXPECT_EQ('B', eeprom.bytes[14]);
+  // The two slots hold the last two numbers: the previous one survives a cut-short write.
+  const int slot0 = eeprom.bytes[10] | (eeprom.bytes[11] << 8);
+  const int slot1 = eeprom.bytes[16] | (eeprom.bytes[17] << 8);
+  EXPECT_EQ(9, slot0 + slot1);
+  EXPECT_EQ(1, std::abs(slot0 - slot1));
+  EXPECT_EQ(0xFF, eeprom.bytes[7]) << "nothing outside its two slots";
+  EXPECT_EQ(0xFF, eeprom.bytes[20]);
+}
+
+TEST(BootCounter, AWriteCutShortKeepsThePreviousNumber) {
+  RamEeprom eeprom;
+  uint16_t boot = 0;
+  for (int i = 0; i < 3; ++i)
+    BootCounter<RamEeprom>(eeprom, 0).advance(boot);
+  ASSERT_EQ(3, boot);           // slot 0 holds 3, slot 1 holds 2: the next write goes to slot 1
+  eeprom.bytes[6 + 2] ^= 0x55;  // slot 1 torn mid-write
+  EXPECT_EQ(BootCounterStatus::Advanced, BootCounter<RamEeprom>(eeprom, 0).advance(boot));
+  EXPECT_EQ(4, boot);
+  EXPECT_EQ(BootCounterStatus::Advanced, BootCounter<RamEeprom>(eeprom, 0).advance(boot));
+  EXPECT_EQ(5, boot);
+}
+
+TEST(BootCounter, WrapsInSerialOrder) {
+  RamEeprom eeprom;
+  uint16_t boot = 0;
+  BootCounter<RamEeprom>(eeprom, 0).advance(boot);  // 1 in slot 0
+  eeprom.bytes[2] = 0xFE;
+  eeprom.bytes[3] = 0xFF;  // slot 0 says 65534
+  const uint16_t crc = crc16Ccitt(eeprom.bytes.data(), 4);
+  eeprom.bytes[4] = static_cast<uint8_t>(crc);
+  eeprom.bytes[5] = static_cast<uint8_t>(crc >> 8);
+  BootCounter<RamEeprom>(eeprom, 0).advance(boot);
+  EXPECT_EQ(65535, boot);
+  BootCounter<RamEeprom>(eeprom, 0).advance(boot);
+  EXPECT_EQ(0, boot);
+  BootCounter<RamEeprom>(eeprom, 0).advance(boot);
+  EXPECT_EQ(1, boot) << "0 is newer than 65535";
+}
+
+TEST(BootCounter, BothSlotsDamagedOrStorageRefusingIsReported) {
+  RamEeprom eeprom;
+  uint16_t boot = 0;
+  BootCounter<RamEeprom>(eeprom, 0).advance(boot);
+  BootCounter<RamEeprom>(eeprom, 0).advance(boot);
+  eeprom.bytes[0] ^= 1;
+  eeprom.bytes[6] ^= 1;
+  EXPECT_EQ(BootCounterStatus::Lost, BootCounter<RamEeprom>(eeprom, 0).advance(boot));
+  EXPECT_EQ(1, boot);
+  eeprom.isRefusing = true;
+  boot = 77;
+  EXPECT_EQ(BootCounterStatus::StorageError, BootCounter<RamEeprom>(eeprom, 0).advance(boot));
+  EXPECT_EQ(77, boot) << "unchanged";
 }
 
 }  // namespace
