@@ -8,6 +8,7 @@
 #include "apps/relay/relay_console.hpp"
 #include "apps/relay/relay_node.hpp"
 #include "apps/relay/uplink.hpp"
+#include "apps/session/boot_counter.hpp"
 #include "apps/session/robot_session.hpp"
 
 namespace {
@@ -30,6 +31,9 @@ void uplink(const relay::UplinkEvent& event) {
 }  // namespace
 
 int main() {
+  session::BootCounter<relay::AvrEepromStorage> bootCounter(storage, 0x0100);
+  uint16_t bootId = 0;
+  sink = static_cast<uint8_t>(bootCounter.advance(bootId));
   relay::RelayConfig config;
   const relay::ConfigStatus status = store.load(config);
   relay::UplinkEvent event;
