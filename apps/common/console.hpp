@@ -14,7 +14,9 @@ class Console {
   /// Accepts up to `length` bytes and returns how many it took; must not block.
   using Sink = uint8_t (*)(const char* data, uint8_t length);
   /// Longest line, without the line ending.
-  static constexpr uint8_t kLineCapacity = 192;  // the robot's longest devices line is 184
+  /// The relay's longest uplink line is 208 (apps/relay/uplink.hpp), the robot's longest
+  /// devices line 184.
+  static constexpr uint8_t kLineCapacity = 224;
 
   explicit Console(Sink sink);
 

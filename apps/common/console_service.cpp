@@ -24,6 +24,11 @@ void ConsoleService::run() {
   if (serviceInput()) {
     return;
   }
+  if (console_.isIdle() && appOutput_ != nullptr &&
+      appOutput_(scheduler_.context(), console_.line())) {
+    console_.send();
+    return;
+  }
   if (console_.isIdle() && report_.hasMore()) {
     report_.formatNext(console_.line());
     console_.send();

@@ -27,6 +27,9 @@ class ConsoleService {
   /// command is not accepted. Task context; must not block.
   /// `context` is the scheduler's (the app object).
   using CommandHandler = void (*)(void* context, char* line, TextBuffer& reply);
+  /// Composes the app's next line of its own (the relay's uplink) into `line` and returns true,
+  /// or returns false when it has none. `context` is the scheduler's.
+  using AppOutput = bool (*)(void* context, TextBuffer& line);
   /// Count of received bytes lost so far (receive ring full, hardware overrun); may wrap.
   using LossCounter = uint16_t (*)();
   /// Received bytes taken per run at most: 115200 baud bring 58 bytes in 5 ms.
@@ -47,6 +50,10 @@ class ConsoleService {
   /// adds the app's device health to the line (" radio=ok imu=absent").
   void sendBanner(const char* app, const char* board, uint8_t resetFlags, uint16_t lastAssertId,
                   void (*appendDevices)(void* context, TextBuffer&) = nullptr);
+  /// Lines of the app's own go out whenever the console is free, before the status report's
+  /// (after a command's reply): the relay's uplink must not wait behind a report.
+  void setAppOutput(AppOutput output) { appOutput_ = output; }
+
   /// The task body: run every kPeriodTicks. Input is read up to the end of one line, which is
   /// held until no line is being sent; its reply goes out next (before the rest of a status
   /// report) and further input waits in the board's receive ring meanwhile. When the loss
@@ -65,6 +72,7 @@ class ConsoleService {
   Source source_;
   CommandHandler handler_;
   LossCounter lossCounter_;
+  AppOutput appOutput_ = nullptr;
   LineReader reader_;
   LineReader::Result held_ = LineReader::Result::Pending;  // a line ended, not yet replied to
   bool isInputLost_ = false;

@@ -45,6 +45,13 @@ uint8_t consoleWrite(const char* data, uint8_t length) {
   return ConsoleUart::write(reinterpret_cast<const uint8_t*>(data), length);
 }
 
+bool consoleRead(uint8_t& byte) { return ConsoleUart::read(byte); }
+
+uint16_t consoleInputLost() {
+  const avr::UsartErrors errors = ConsoleUart::errors();
+  return static_cast<uint16_t>(errors.rxDropped + errors.overrun);
+}
+
 }  // namespace board
 
 ISR(INT4_vect) { board::aatHook(); }

@@ -56,5 +56,9 @@ void initialize(int argc, char** argv);
 
 /// Console byte sink: queues up to `length` bytes on UART0 and returns how many fit.
 uint8_t consoleWrite(const char* data, uint8_t length);
+/// Console byte source: takes one received byte from UART0 if there is one.
+bool consoleRead(uint8_t& byte);
+/// Received console bytes lost so far (receive ring full, hardware overrun).
+uint16_t consoleInputLost();
 
 }  // namespace board

@@ -1,7 +1,7 @@
 // hil/python/rig_session.cpp — RigSession: the world side of one HIL run for the python-can rig
-// (hil/pipenav-hil): the world model, the same WorldLink, relay advertiser, relay-node firmware
-// instances and control metrics as the SIL runner, stepped one millisecond at a time by the
-// harness, which owns the wire.
+// (hil/pipenav-hil): the world model, the same WorldLink, relay-node firmware instances and
+// control metrics as the SIL runner, stepped one millisecond at a time by the harness, which owns
+// the wire.
 // SPDX-License-Identifier: Apache-2.0
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "hil/sil/control_metrics.hpp"
-#include "hil/sil/minimal_advertiser.hpp"
 #include "hil/sil/mission_report.hpp"
 #include "hil/sil/relay_nodes.hpp"
 #include "hil/sil/report.hpp"
@@ -43,7 +42,6 @@ class RigSession {
         seed_(seed.value_or(scenario.seed)),
         world_(scenario_, seed_),
         link_(world_),
-        advertiser_(world_),
         relays_(world_) {
     stepsPerTick_ =
         std::max<uint32_t>(1, static_cast<uint32_t>(std::lround(0.001 / world_.stepS())));
@@ -91,11 +89,10 @@ class RigSession {
 
   bool isAcknowledged(uint32_t nowMs) const { return link_.isAcknowledged(nowMs); }
 
-  /// Ends the step at `tickMs`: the relay beacons, the world's step to tickMs + 1, the relay
+  /// Ends the step at `tickMs`: the world's step to tickMs + 1, the relay
   /// nodes' firmware through that millisecond, the metrics;
   /// returns the stop reason ("" to go on), with the SIL's rules.
   std::string advance(uint32_t tickMs) {
-    advertiser_.tick(tickMs);
     for (uint32_t i = 0; i < stepsPerTick_; ++i) {
       world_.step();
     }
@@ -124,8 +121,7 @@ class RigSession {
                     "firmware_protocol_errors"_a = c.firmwareProtocolErrors,
                     "radio_packets_to_firmware"_a = c.radioPacketsToFirmware,
                     "radio_packets_from_firmware"_a = c.radioPacketsFromFirmware,
-                    "control_commands_sent"_a = c.controlCommandsToFirmware,
-                    "beacons_sent"_a = advertiser_.beaconsSent());
+                    "control_commands_sent"_a = c.controlCommandsToFirmware);
   }
 
   std::vector<double> motorDuties() const {
@@ -169,7 +165,6 @@ class RigSession {
   uint64_t seed_;
   sim::World world_;
   sil::WorldLink link_;
-  sil::MinimalAdvertiser advertiser_;
   sil::RelayNodes relays_;
   std::optional<sil::ControlMetrics> metrics_;
   uint32_t stepsPerTick_ = 1;
@@ -181,10 +176,11 @@ class RigSession {
 }  // namespace
 
 void bindRigSession(py::module_& m) {
-  py::class_<RigSession>(m, "RigSession",
-                         "The world side of one HIL run (the SIL runner's world, link, relay "
-                         "advertiser and metrics), stepped by the harness one millisecond at a "
-                         "time.")
+  py::class_<RigSession>(
+      m, "RigSession",
+      "The world side of one HIL run (the SIL runner's world, link, relay "
+      "nodes' firmware and metrics), stepped by the harness one millisecond at a "
+      "time.")
       .def(py::init<const sim::Scenario&, std::optional<uint64_t>, std::optional<double>>(),
            "scenario"_a, "seed"_a = py::none(), "seconds"_a = py::none())
       .def_property_readonly("limit_ms", &RigSession::limitMs, "run length, ms")

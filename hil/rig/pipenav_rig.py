@@ -514,7 +514,6 @@ def run_scenario(scenario_path: str, target: Target, *, seconds: Optional[float]
         "control_commands_sent": counters["control_commands_sent"],
         "control_commands_to_firmware": None,
         "control_commands_dropped": None,
-        "beacons_sent": counters["beacons_sent"],
         # the wire
         "target": target.name,
         "transport": target.transport,

@@ -4,7 +4,7 @@
 # SPDX-License-Identifier: Apache-2.0
 set(firmware_options "-std=c++14;-fno-exceptions;-fno-rtti;-fno-threadsafe-statics;-Wdouble-promotion")
 
-add_library(pipenav_sil_core STATIC world_link.cpp minimal_advertiser.cpp control_metrics.cpp
+add_library(pipenav_sil_core STATIC world_link.cpp control_metrics.cpp
             report.cpp mission_report.cpp mission_log.cpp relay_nodes.cpp coroutine.cpp
             ${CMAKE_SOURCE_DIR}/apps/relay/app.cpp)
 target_compile_features(pipenav_sil_core PRIVATE cxx_std_17)
@@ -14,7 +14,7 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/apps/relay/app.cpp PROPERTIES
   COMPILE_OPTIONS "${firmware_options}")
 target_link_libraries(pipenav_sil_core PRIVATE pipenav_warnings)
 target_link_libraries(pipenav_sil_core PUBLIC pipenav_world pipenav_link pipenav_board_native
-                      pipenav_apps_common)
+                      pipenav_apps_common pipenav_apps_relay)
 
 add_executable(pipenav-sil sil_main.cpp ${CMAKE_SOURCE_DIR}/apps/robot/app.cpp)
 target_compile_features(pipenav-sil PRIVATE cxx_std_17)

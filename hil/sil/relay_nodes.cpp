@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "apps/common/eeprom_storage.hpp"
 #include "apps/relay/app.hpp"
 #include "board.hpp"  // boards/native
 #include "hil/sil/coroutine.hpp"
@@ -25,16 +26,94 @@ constexpr std::size_t kMaxLineBytes = 512;
 
 int8_t clampRssi(double dbm) { return static_cast<int8_t>(std::clamp(dbm, -128.0, 127.0)); }
 
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+// Azimuth of a fitting's side about the travel axis as the turn command has it: measured from
+// up towards the robot's right (left -90, up 0, right 90, down 180; docs/control.md).
+int16_t azimuthDeg(double directionRad) {
+  double deg = directionRad * kDegPerRad - 90.0;
+  while (deg <= -180.0) {
+    deg += 360.0;
+  }
+  while (deg > 180.0) {
+    deg -= 360.0;
+  }
+  return static_cast<int16_t>(std::lround(deg));
+}
+
+session::MotionCommandBody turnCommand(double angleRad, double directionRad, double diameterM,
+                                       double radiusDiameters) {
+  session::MotionCommandBody command = {};
+  command.phase = 3;      // robot::MotionPhase::Turn
+  command.speedMmps = 0;  // the turn generator's default
+  command.turnAngleDeg = static_cast<uint8_t>(std::lround(angleRad * kDegPerRad));
+  command.turnAzimuthDeg = azimuthDeg(directionRad);
+  command.pipeDiameterMm = static_cast<uint16_t>(std::lround(diameterM * 1000.0));
+  command.turnRadiusEighthD = static_cast<uint8_t>(std::lround(radiusDiameters * 8.0));
+  return command;
+}
+
 }  // namespace
+
+const session::Key kSilDeploymentKey = {{0x70, 0x69, 0x70, 0x65, 0x6e, 0x61, 0x76, 0x2d, 0x73, 0x69,
+                                         0x6c, 0x2d, 0x6b, 0x65, 0x79, 0x31}};
+
+relay::RelayConfig relayConfigFor(const sim::PipeNetwork& network, uint16_t rna) {
+  relay::RelayConfig config = {};
+  config.rna = rna;
+  config.key = kSilDeploymentKey;
+  config.isInServiceAtBoot = true;
+  config.command.phase = 2;  // hold still: the route's end, or a node off the route
+  for (const sim::MissionEntry& entry : network.missionMap()) {
+    if (entry.rna != rna) {
+      continue;
+    }
+    const sim::Fitting& f = network.fittings()[static_cast<std::size_t>(entry.fitting)];
+    switch (entry.configuration) {
+      case sim::ConfigurationType::Bend45:
+      case sim::ConfigurationType::Bend90:
+      case sim::ConfigurationType::Bend135:
+        config.command = turnCommand(f.angleRad, f.directionRad, f.diameterM, f.radiusDiameters);
+        break;
+      case sim::ConfigurationType::TeeBranch:
+        config.command = turnCommand(f.angleRad, f.directionRad, f.diameterM,
+                                     network.teeBranchRadiusDiameters());
+        break;
+      case sim::ConfigurationType::WyeBranch:
+        config.command = turnCommand(f.angleRad, f.directionRad, f.diameterM,
+                                     network.wyeBranchRadiusDiameters());
+        break;
+      case sim::ConfigurationType::TeeRun:
+      case sim::ConfigurationType::WyeRun:
+        config.command.phase = 1;  // robot::MotionPhase::TrackSpeed
+        config.command.speedMmps = kPassSpeedMmps;
+        break;
+      case sim::ConfigurationType::End:
+        break;
+    }
+  }
+  return config;
+}
 
 // One relay node: its board, its firmware and the coroutine the firmware runs on. The firmware
 // gives control back at every millisecond boundary of its virtual time (its board's rig clock),
 // so resume() runs exactly one millisecond of it.
 class RelayNodes::Node {
  public:
-  // Leaves its own board active.
-  explicit Node(uint16_t rna) : rna_(rna), firmware_(&Node::runFirmware, this, kStackBytes) {
+  // Leaves its own board active, its EEPROM holding `config`.
+  Node(const relay::RelayConfig& config)
+      : rna_(config.rna), firmware_(&Node::runFirmware, this, kStackBytes) {
     board_.activate();
+    // Configured as a technician would over the console (`relay save`), before it boots.
+    common::EepromStorage<board::Eeprom> storage;
+    relay::ConfigStore<common::EepromStorage<board::Eeprom>> store(storage);
+    if (!store.save(config)) {
+      std::fprintf(stderr, "pipenav-sil: relay node %u: configuration refused\n",
+                   static_cast<unsigned>(rna_));
+    }
+    while (!board::Eeprom::isIdle()) {
+      board::Eeprom::poll();
+    }
     app_ = std::make_unique<relay::App>();
     board::setRigClock(&Node::yieldToRig, this);
     board::setConsoleOutput(&Node::keepConsole, this);
@@ -86,7 +165,7 @@ RelayNodes::RelayNodes(sim::World& world) : world_(world) {
   board::Instance& robotBoard = board::Instance::active();
   for (const sim::Fitting& fitting : world.network().fittings()) {
     if (fitting.relay) {
-      nodes_.push_back(std::make_unique<Node>(fitting.relay->rna));
+      nodes_.push_back(std::make_unique<Node>(relayConfigFor(world.network(), fitting.relay->rna)));
       nodes_.back()->counters().rna = fitting.relay->rna;
       robotBoard.activate();
     }

@@ -1,7 +1,8 @@
 // hil/sil/relay_nodes.hpp — the relay nodes of a SIL run: the real relay firmware (relay::App),
-// one per relay node of the scenario, each on a native board instance of its own, run as a
-// coroutine in lock-step with the world, its AAT and DET radios on the world's air and its
-// console (the base-station uplink) kept line by line.
+// one per relay node of the scenario, each on a native board instance of its own with its
+// configuration (RNA, the junction's command from the route, the deployment key) in its EEPROM,
+// run as a coroutine in lock-step with the world, its AAT and DET radios on the world's air and
+// its console (the base-station uplink) kept line by line.
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
@@ -10,9 +11,21 @@
 #include <string>
 #include <vector>
 
+#include "apps/relay/relay_config.hpp"
 #include "hil/sim/world.hpp"
 
 namespace hil::sil {
+
+/// The SIL's deployment key (docs/radio-session.md): the relay nodes sign their commands with
+/// it and the robot checks them with it. A bench deployment sets its own over the consoles.
+extern const session::Key kSilDeploymentKey;
+/// A straight-through node's command: go on at this speed.
+constexpr int16_t kPassSpeedMmps = 200;
+
+/// The configuration relay node `rna` gets in `network`: its junction's command from the route
+/// (a bend or a branch taken: the turn, with the fitting's angle, side, diameter and radius; a
+/// run: go on at kPassSpeedMmps; the route's end or a node off the route: hold still).
+relay::RelayConfig relayConfigFor(const sim::PipeNetwork& network, uint16_t rna);
 
 /// What one relay node's radios and firmware did in a run.
 struct RelayNodeCounters {

@@ -27,7 +27,6 @@
 #include "apps/robot/app.hpp"
 #include "board.hpp"  // boards/native
 #include "hil/sil/control_metrics.hpp"
-#include "hil/sil/minimal_advertiser.hpp"
 #include "hil/sil/mission_log.hpp"
 #include "hil/sil/mission_report.hpp"
 #include "hil/sil/relay_nodes.hpp"
@@ -141,7 +140,6 @@ Options parseOptions(int argc, char** argv) {
 struct Run {
   sim::World* world = nullptr;
   hil::sil::WorldLink* link = nullptr;
-  hil::sil::MinimalAdvertiser* advertiser = nullptr;
   hil::sil::RelayNodes* relays = nullptr;
   hil::sil::MissionLog* log = nullptr;
   std::optional<hil::sil::ControlMetrics> metrics;
@@ -221,7 +219,6 @@ void lockStep(void*) {
   if (kernel::SchedulerCore::active() != nullptr && !run.link->isAcknowledged(tickMs)) {
     ++run.unacknowledgedTicks;
   }
-  run.advertiser->tick(tickMs);
   for (uint32_t i = 0; i < run.stepsPerTick; ++i) {
     run.world->step();
   }
@@ -303,8 +300,7 @@ std::string report(const Options& options, const sim::Scenario& scenario, uint64
   j << "    \"encoder_edges\": " << firmwareLink.encoderEdges << ",\n";
   j << "    \"control_commands_sent\": " << link.controlCommandsToFirmware << ",\n";
   j << "    \"control_commands_to_firmware\": " << firmwareLink.controlCommandsIn << ",\n";
-  j << "    \"control_commands_dropped\": " << firmwareLink.controlCommandsDropped << ",\n";
-  j << "    \"beacons_sent\": " << run.advertiser->beaconsSent() << "\n";
+  j << "    \"control_commands_dropped\": " << firmwareLink.controlCommandsDropped << "\n";
   j << "  },\n";
   const std::vector<uint32_t>& sentMs = run.link->controlCommandSentMs();
   j << "  \"control\": "
@@ -341,7 +337,6 @@ int main(int argc, char** argv) {
   const uint64_t seed = options.seed.value_or(scenario.seed);
   sim::World world(scenario, seed);
   hil::sil::WorldLink link(world);
-  hil::sil::MinimalAdvertiser advertiser(world);
   hil::sil::RelayNodes relays(world);
   run.relays = &relays;
   std::ofstream logFile;
@@ -358,7 +353,6 @@ int main(int argc, char** argv) {
   run.log = &missionLog;
   run.world = &world;
   run.link = &link;
-  run.advertiser = &advertiser;
   run.stepsPerTick =
       std::max<uint32_t>(1, static_cast<uint32_t>(std::lround(0.001 / world.stepS())));
   const std::optional<double> scenarioSeconds =

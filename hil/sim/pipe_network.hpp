@@ -162,6 +162,9 @@ class PipeNetwork {
                                     const std::vector<int>& segmentLines, double maxSightM);
 
   const std::vector<RouteLeg>& legs() const { return legs_; }
+  /// Centreline radius of the turn into a tee's and a wye's branch, in diameters (layOut's).
+  double teeBranchRadiusDiameters() const { return teeBranchRadiusDiameters_; }
+  double wyeBranchRadiusDiameters() const { return wyeBranchRadiusDiameters_; }
   double routeLengthM() const;
   /// The leg containing route distance `distanceM` (clamped to the route), searching from
   /// `hint` (the leg of the previous call) so that a moving robot costs O(1).

@@ -2,19 +2,20 @@
 // and the robot's session, must build and link with avr-g++ (until relay::App and robot::App
 // use them).
 // SPDX-License-Identifier: Apache-2.0
+#include "apps/common/eeprom_storage.hpp"
 #include "apps/common/text_buffer.hpp"
-#include "apps/relay/avr_eeprom_storage.hpp"
 #include "apps/relay/relay_config.hpp"
 #include "apps/relay/relay_console.hpp"
 #include "apps/relay/relay_node.hpp"
 #include "apps/relay/uplink.hpp"
 #include "apps/session/boot_counter.hpp"
 #include "apps/session/robot_session.hpp"
+#include "drivers/avr/eeprom.hpp"
 
 namespace {
 
-relay::AvrEepromStorage storage;
-relay::ConfigStore<relay::AvrEepromStorage> store(storage);
+common::EepromStorage<avr::Eeprom> storage;
+relay::ConfigStore<common::EepromStorage<avr::Eeprom>> store(storage);
 relay::RelayNode node;
 relay::RelayConfig draft;
 const session::Key kKey = {{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16}};
@@ -31,7 +32,7 @@ void uplink(const relay::UplinkEvent& event) {
 }  // namespace
 
 int main() {
-  session::BootCounter<relay::AvrEepromStorage> bootCounter(storage, 0x0100);
+  session::BootCounter<common::EepromStorage<avr::Eeprom>> bootCounter(storage, 0x0100);
   uint16_t bootId = 0;
   sink = static_cast<uint8_t>(bootCounter.advance(bootId));
   relay::RelayConfig config;

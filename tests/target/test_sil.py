@@ -57,9 +57,11 @@ def test_single_junction_runs_lock_step_and_hears_the_relay(tmp_path):
     assert link["tick_acks"] == 5000, "the firmware answered every millisecond of the world"
     assert link["unacknowledged_ticks"] == 0
     assert link["rig_protocol_errors"] == 0 and link["firmware_protocol_errors"] == 0
-    # Dry pipe: the one relay node's beacons reach the robot's CC1200 all along (paper V-C).
-    assert link["beacons_sent"] == 50
-    assert link["radio_packets_into_rx_fifo"] == 50
+    # Dry pipe: the one relay node's advertisements (its own firmware's AAT, every 92-107 ms)
+    # reach the robot's CC1200 all along (paper V-C).
+    adverts = report["relay_nodes"][0]["packets_sent"]
+    assert 45 <= adverts <= 55, report["relay_nodes"]
+    assert link["radio_packets_into_rx_fifo"] == adverts
     console = (tmp_path / "single-junction-console.log").read_text()
     assert "radio=ok imu=ok" in console.splitlines()[0]
     last_devices = [line for line in console.splitlines() if line.startswith("devices ")][-1]
@@ -94,7 +96,7 @@ def test_mission_log_tells_each_fitting_passage(tmp_path):
 def test_buried_network_beacons_do_not_reach_the_robot_at_the_launch(tmp_path):
     report = run_report(tmp_path, "network-bend-tee", "--seconds", "2")
     assert report["result"] == "pass"
-    assert report["link"]["beacons_sent"] > 0
+    assert all(node["packets_sent"] > 0 for node in report["relay_nodes"]), report["relay_nodes"]
     assert report["link"]["radio_packets_into_rx_fifo"] == 0
 
 

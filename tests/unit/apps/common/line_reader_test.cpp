@@ -210,3 +210,26 @@ TEST_F(ConsoleInputTest, ALineEndingWhileOutputIsBusyIsHeldForItsReply) {
 }
 
 }  // namespace
+
+// The app's own lines (the relay's uplink): each one whole, after a pending reply, before more
+// of a status report, none lost while the console is busy.
+int appLinesLeft = 0;
+bool appLines(void*, common::TextBuffer& line) {
+  if (appLinesLeft == 0) {
+    return false;
+  }
+  line.append("PNU1 line ").appendUnsigned(static_cast<uint16_t>(appLinesLeft--));
+  return true;
+}
+
+TEST_F(ConsoleInputTest, AppLinesGoOutAfterAReplyAndEachWhole) {
+  common::ConsoleService service(&fakeSink, scheduler_, {0, nullptr}, &fakeSource,
+                                 &recordingHandler);
+  service.setAppOutput(&appLines);
+  appLinesLeft = 2;
+  input = "relay\n";
+  for (int i = 0; i < 6; ++i) {
+    service.run();
+  }
+  EXPECT_EQ(output, "ok relay\r\nPNU1 line 2\r\nPNU1 line 1\r\n");
+}
