@@ -11,3 +11,22 @@ target_compile_definitions(apps_robot_control_test PRIVATE
 
 pipenav_add_gtest(apps_robot_console_test SOURCES motion_console_test.cpp
   LIBRARIES pipenav_apps_robot pipenav_apps_common)
+
+# The navigator: mission map, stop estimator, state machine, sampler, and the kinematic mission
+# over the scenarios' networks (mission_sim.*), which pipenav-stop-bench also runs.
+add_library(pipenav_mission_sim STATIC mission_sim.cpp)
+target_compile_features(pipenav_mission_sim PUBLIC cxx_std_17)
+target_include_directories(pipenav_mission_sim PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(pipenav_mission_sim PUBLIC pipenav_apps_robot pipenav_world
+                      PRIVATE pipenav_warnings)
+
+pipenav_add_gtest(apps_robot_navigator_test
+  SOURCES mission_map_test.cpp stop_estimator_test.cpp navigator_test.cpp sampler_test.cpp
+          mission_scenario_test.cpp
+  LIBRARIES pipenav_mission_sim pipenav_apps_robot pipenav_apps_common pipenav_drivers)
+target_compile_definitions(apps_robot_navigator_test PRIVATE
+  PIPENAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(pipenav-stop-bench stop_bench.cpp)
+target_link_libraries(pipenav-stop-bench PRIVATE pipenav_mission_sim pipenav_warnings)
+target_compile_definitions(pipenav-stop-bench PRIVATE PIPENAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
