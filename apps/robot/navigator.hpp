@@ -130,7 +130,7 @@ struct NavigatorConfig {
   float missingFraction = 0.05f;       ///< ... + this share of the leg + the RSS peak's offset
   uint32_t settleTimeoutMs = 10000;    ///< HoldStill without isStill for this long: go on anyway
   uint32_t commandTimeoutMs = 5000;    ///< per Done-Transmission
-  uint8_t maxCommandRetries = 3;       ///< DTs after the first
+  uint8_t maxCommandRetries = 5;       ///< DTs after the first (0.3^6 = 0.07 % all lost at 30 %)
   uint32_t uploadTimeoutMs = 60000;    ///< the session must finish the upload within this
   uint32_t departQuietMs = 3000;       ///< the node silent this long: out of service
   float departDistanceM = 2.0f;        ///< ... or this far from its stop point

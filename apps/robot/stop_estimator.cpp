@@ -16,6 +16,16 @@ void StopEstimator::begin(const MissionNode& node, float originM, float odometry
   // The profile window is centred on where dead reckoning puts the antenna.
   const float peakM = predictedM_ + 0.001f * static_cast<float>(node.peakOffsetMm);
   binStartM_ = peakM - 0.5f * config_.binM * static_cast<float>(kBins);
+  clearProfile();
+  peakDone_ = false;
+  hasPeakFix_ = false;
+  peakM_ = 0.0f;
+  rangeSumM_ = 0.0f;
+  rangeReadings_ = 0;
+  gated_ = 0;
+}
+
+void StopEstimator::clearProfile() {
   for (uint8_t i = 0; i < kBins; ++i) {
     binSumDb_[i] = 0;
     binCount_[i] = 0;
@@ -24,12 +34,6 @@ void StopEstimator::begin(const MissionNode& node, float originM, float odometry
   maxM_ = 0.0f;
   lastHeardM_ = 0.0f;
   rssSamples_ = 0;
-  peakDone_ = false;
-  hasPeakFix_ = false;
-  peakM_ = 0.0f;
-  rangeSumM_ = 0.0f;
-  rangeReadings_ = 0;
-  gated_ = 0;
 }
 
 bool StopEstimator::withinGate(float targetM) const {
@@ -40,6 +44,12 @@ bool StopEstimator::withinGate(float targetM) const {
 void StopEstimator::addRss(float odometryM, int16_t rssiDbm) {
   if (peakDone_ || !isPassable(node_.type)) {
     return;  // the profile is frozen once used; a bend's peak lies inside the turn
+  }
+  if (rssSamples_ != 0 && rssSamples_ < config_.openingSamples &&
+      odometryM - lastHeardM_ > config_.peakSilenceM) {
+    // A few early packets, then silence: a lucky reception from the edge of the radio range
+    // (the PER curve's tail). Opened there, the window would end before the profile does.
+    clearProfile();
   }
   if (rssSamples_ == 0 && withinGate(odometryM + config_.windowLeadM -
                                      0.001f * static_cast<float>(node_.peakOffsetMm))) {
@@ -100,7 +110,8 @@ void StopEstimator::update(float odometryM) {
     computePeak();
     return;
   }
-  if (maxDb_ < -999.0f || odometryM - maxM_ < config_.peakMinPastM) {
+  if (maxDb_ < -999.0f || rssSamples_ < config_.openingSamples ||
+      odometryM - maxM_ < config_.peakMinPastM) {
     return;
   }
   bool fallen = odometryM - lastHeardM_ >= config_.peakSilenceM;

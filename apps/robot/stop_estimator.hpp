@@ -24,6 +24,9 @@ struct StopEstimatorConfig {
   /// The profile window opens this far before the node is first heard (if that is within the
   /// gate of dead reckoning; otherwise it is centred on dead reckoning's antenna), m.
   float windowLeadM = 0.3f;
+  /// Fewer packets than this followed by peakSilenceM of silence: an isolated early reception;
+  /// the window opens again at the next packet.
+  uint8_t openingSamples = 5;
   /// The peak is passed when the binned RSS has dropped this far below its maximum, or the node
   /// has been silent for peakSilenceM, at least peakMinPastM past the maximum.
   float peakDropDb = 6.0f;
@@ -78,6 +81,7 @@ class StopEstimator {
 
  private:
   bool withinGate(float targetM) const;
+  void clearProfile();
   void computePeak();
 
   StopEstimatorConfig config_;

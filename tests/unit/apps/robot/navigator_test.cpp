@@ -358,13 +358,13 @@ TEST(NavigatorTest, ALostCommandIsAskedForAgainThenFailsSafeAtATurn) {
     doneTransmissions += o.sendDoneTransmission ? 1 : 0;
     return o.state != NavState::AwaitCommand;
   }));
-  EXPECT_EQ(doneTransmissions, 4);  // the first and three retries
-  EXPECT_EQ(w.count(NavEvent::CommandTimeout), 3);
+  EXPECT_EQ(doneTransmissions, 6);  // the first and five retries
+  EXPECT_EQ(w.count(NavEvent::CommandTimeout), 5);
   EXPECT_EQ(w.last.state, NavState::Failed);
   EXPECT_EQ(w.nav.failure(), NavFailure::CommandLost);
   EXPECT_EQ(w.last.event, NavEvent::CommandLost);
   EXPECT_TRUE(w.last.beaconPosition);
-  EXPECT_EQ(w.nav.counters().commandTimeouts, 4);
+  EXPECT_EQ(w.nav.counters().commandTimeouts, 6);
 }
 
 TEST(NavigatorTest, ALostCommandAtAStraightNodeGoesOnStraight) {

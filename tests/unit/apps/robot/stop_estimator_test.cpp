@@ -144,6 +144,26 @@ TEST(StopEstimatorTest, TooFewSamplesGiveNoFix) {
   EXPECT_EQ(e.rssSamples(), 5);
 }
 
+TEST(StopEstimatorTest, AnIsolatedEarlyPacketDoesNotOpenTheWindow) {
+  // A 110 m leg (gate 1 m + 5.5 m): two lucky packets 4.5 m before the antenna, then silence.
+  // A window opened there would end (3.84 m on) before the real profile is over; it opens
+  // again at the real profile instead.
+  const MissionNode node = {2, ConfigurationType::TeeRun, 110000, 0, 0, 356, 0};
+  StopEstimator e;
+  e.begin(node, 0.0f);
+  e.addRss(105.5f, -83);
+  e.addRss(105.51f, -83);
+  for (double x = 105.6; x < 112.5 && !e.isPeakDone(); x += 0.003) {
+    const double h = x - 110.0;
+    if (std::abs(h) < 1.2) {
+      e.addRss(static_cast<float>(x), static_cast<int16_t>(std::lround(-77.0 - 4.0 * h * h)));
+    }
+    e.update(static_cast<float>(x));
+  }
+  ASSERT_EQ(e.fix(), StopFix::RssPeak);
+  EXPECT_NEAR(e.targetM(), 110.0f, 0.02f);
+}
+
 TEST(StopEstimatorTest, TheProfileIsFrozenOnceUsed) {
   StopEstimator e;
   runPass(kTeeRun, {6.0, 1.0, 1.5, 0.0}, 9, e);
