@@ -150,6 +150,9 @@ MissionSimResult runMissionSim(const Scenario& scenario, const MissionSimConfig&
   NavigatorConfig navConfig;
   navConfig.naiveStop = config.naive;
   navConfig.rangefinderFitted = rangefinder;
+  if (config.passSpeedMps > 0.0) {
+    navConfig.passSpeedMps = static_cast<float>(config.passSpeedMps);
+  }
   Navigator nav(navConfig);
   nav.setMap(missionMapFromScenario(scenario));
 

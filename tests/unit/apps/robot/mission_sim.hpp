@@ -34,7 +34,9 @@ struct MissionSimConfig {
   double advertPeriodS = 0.05;          ///< each relay node's AAT period
   std::size_t advertBytes = 12;         ///< FIFO bytes of an advertisement
   double commandLossProbability = 0.0;  ///< each motion command lost with this probability
-  bool rangefinder = true;              ///< the scenario's rangefinder (when it has one)
+  bool rangefinder = true;
+  double passSpeedMps = 0.0;  ///< beneath a passable node (0: the navigator's default) ///< the
+                              ///< scenario's rangefinder (when it has one)
   double maxSimS = 3600.0;
 };
 

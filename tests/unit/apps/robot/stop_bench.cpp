@@ -1,8 +1,8 @@
 // tests/unit/apps/robot/stop_bench.cpp — pipenav-stop-bench: the stop error of the navigator's
 // estimator against the naive "stop on first RNA heard" policy over seeded kinematic missions
 // (mission_sim.hpp) of a scenario. Usage: pipenav-stop-bench [scenario.yaml] [--seeds A-B]
-// [--no-rangefinder] [--command-loss P] [--verbose]. Prints one summary line per policy.
-// SPDX-License-Identifier: Apache-2.0
+// [--no-rangefinder] [--pass-speed MPS] [--command-loss P] [--verbose]. Prints one summary line per
+// policy. SPDX-License-Identifier: Apache-2.0
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -59,6 +59,12 @@ int main(int argc, char** argv) {
       verbose = true;
     } else if (std::strcmp(argv[i], "--no-rangefinder") == 0) {
       base.rangefinder = false;
+    } else if (std::strcmp(argv[i], "--pass-speed") == 0 && i + 1 < argc) {
+      base.passSpeedMps = std::atof(argv[++i]);
+      if (base.passSpeedMps < 0.01 || base.passSpeedMps > 0.3) {
+        std::fprintf(stderr, "error: --pass-speed is 0.01..0.3 m/s\n");
+        return 2;
+      }
     } else if (std::strcmp(argv[i], "--command-loss") == 0 && i + 1 < argc) {
       base.commandLossProbability = std::atof(argv[++i]);
     } else if (argv[i][0] != '-') {
@@ -73,6 +79,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", loaded.error().what());
     return 2;
   }
+  std::printf("route_m=%.1f relay_nodes=%zu\n", loaded.value().network.routeLengthM(),
+              loaded.value().network.missionMap().size());
   std::printf(
       "scenario=%s seeds=%lu-%lu rangefinder=%s rssi_noise_db=%.1f odometry_scale_sigma=%.3f\n",
       file.c_str(), static_cast<unsigned long>(first), static_cast<unsigned long>(last),
