@@ -256,16 +256,11 @@ void Navigator::arrive(const NavigatorInputs& in, uint32_t nowMs, NavigatorOutpu
   stopWasFixed_ = fixed;
   stopPointM_ = config_.naiveStop ? in.odometryM : estimator_.targetM();
   note(out, NavEvent::Stopped, errorM);
-  if (node().type == ConfigurationType::End || index_ + 1 >= map_.count) {
-    enter(NavState::Done, nowMs);
-    return;
-  }
-  out.startSampling = true;
+  out.startSampling = true;  // every node is sampled, the last one too
   enter(NavState::Sample, nowMs);
 }
 
-void Navigator::afterNode(float odometryM, uint32_t nowMs, NavigatorOutputs& out) {
-  (void)odometryM;
+void Navigator::afterNode(uint32_t nowMs, NavigatorOutputs& out) {
   lastHeardMs_ = nowMs;
   track(config_.cruiseSpeedMps, out);
   enter(NavState::Depart, nowMs);
@@ -416,7 +411,9 @@ NavigatorOutputs Navigator::step(const NavigatorInputs& in, uint32_t nowMs) {
           note(out, NavEvent::DoneSent);
         }
         out.sendDoneTransmission = true;
-        enter(NavState::AwaitCommand, nowMs);
+        // The last node (the end, or the last one mapped): nothing to turn into; its DT tells
+        // the relay the data is in.
+        enter(index_ + 1 >= map_.count ? NavState::Done : NavState::AwaitCommand, nowMs);
       }
       break;
     case NavState::AwaitCommand:
@@ -432,7 +429,7 @@ NavigatorOutputs Navigator::step(const NavigatorInputs& in, uint32_t nowMs) {
             enter(NavState::Turn, nowMs);
             note(out, NavEvent::TurnStarted);
           } else {
-            afterNode(in.odometryM, nowMs, out);
+            afterNode(nowMs, out);
           }
           break;
         }
@@ -448,7 +445,7 @@ NavigatorOutputs Navigator::step(const NavigatorInputs& in, uint32_t nowMs) {
           enter(NavState::AwaitCommand, nowMs);
         } else if (isStraightThrough(node().type)) {
           note(out, NavEvent::CommandLost);
-          afterNode(in.odometryM, nowMs, out);  // straight on: no turn can be wrong
+          afterNode(nowMs, out);  // straight on: no turn can be wrong
         } else {
           fail(NavFailure::CommandLost, nowMs, out);
         }
@@ -458,22 +455,29 @@ NavigatorOutputs Navigator::step(const NavigatorInputs& in, uint32_t nowMs) {
       if (in.turnComplete) {
         counters_.turnsCompleted = static_cast<uint8_t>(counters_.turnsCompleted + 1);
         note(out, NavEvent::TurnComplete);
-        afterNode(in.odometryM, nowMs, out);
+        afterNode(nowMs, out);
       }
       break;
     case NavState::Depart:
       track(config_.cruiseSpeedMps, out);
-      if (nowMs - lastHeardMs_ >= config_.departQuietMs ||
-          in.odometryM - stopPointM_ >= config_.departDistanceM) {
-        ++index_;
-        beginLeg(stopPointM_, nowMs);
-        note(out, NavEvent::LegStarted, static_cast<float>(node().rna));
+      {
+        // A short next leg must not be overrun before it starts: half of it at most.
+        float departM = 0.0005f * static_cast<float>(map_.nodes[index_ + 1].legMm);
+        if (departM > config_.departDistanceM) {
+          departM = config_.departDistanceM;
+        }
+        if (nowMs - lastHeardMs_ >= config_.departQuietMs ||
+            in.odometryM - stopPointM_ >= departM) {
+          ++index_;
+          beginLeg(stopPointM_, nowMs);
+          note(out, NavEvent::LegStarted, static_cast<float>(node().rna));
+        }
       }
       break;
     case NavState::Done:
       hold(out);
       if (!doneReported_ && nowMs != stateSinceMs_) {
-        doneReported_ = true;  // the step after the Stopped event
+        doneReported_ = true;  // the step after the upload's event
         note(out, NavEvent::MissionComplete);
       }
       break;
@@ -533,14 +537,10 @@ kernel::FlashString navEventName(NavEvent event) {
   switch (event) {
     case NavEvent::None:
       return PN_FLASH_STRING("none");
-    case NavEvent::Started:
-      return PN_FLASH_STRING("started");
     case NavEvent::RnaHeard:
       return PN_FLASH_STRING("rna_heard");
     case NavEvent::UnknownRna:
       return PN_FLASH_STRING("unknown_rna");
-    case NavEvent::StaleRna:
-      return PN_FLASH_STRING("stale_rna");
     case NavEvent::RnaOutOfOrder:
       return PN_FLASH_STRING("rna_out_of_order");
     case NavEvent::NodeSkipped:
@@ -549,8 +549,6 @@ kernel::FlashString navEventName(NavEvent event) {
       return PN_FLASH_STRING("node_missing");
     case NavEvent::Stopped:
       return PN_FLASH_STRING("stopped");
-    case NavEvent::SamplingStarted:
-      return PN_FLASH_STRING("sampling_started");
     case NavEvent::UploadStarted:
       return PN_FLASH_STRING("upload_started");
     case NavEvent::UploadIncomplete:

@@ -63,21 +63,18 @@ enum class NavState : uint8_t {
   AwaitCommand = 8,  ///< part 4: Done-Transmission sent, waiting for the command
   Turn = 9,          ///< part 5: the turn through the fitting
   Depart = 10,       ///< leaving the node (it takes itself out of service)
-  Done = 11,         ///< the mission's last node reached: HoldStill
+  Done = 11,         ///< the last node's samples uploaded: HoldStill
   Failed = 12,       ///< the safe reaction: HoldStill and beacon the position
 };
 
 enum class NavEvent : uint8_t {
   None = 0,
-  Started,
   RnaHeard,       ///< the node ahead identified from its RNA (rna)
   UnknownRna,     ///< an RNA not on the map (ignored)
-  StaleRna,       ///< an RNA behind the robot (ignored)
   RnaOutOfOrder,  ///< an RNA ahead of the expected one
   NodeSkipped,    ///< a straight-through node passed without its stop (rna)
   NodeMissing,    ///< the node ahead never appeared within leg + margin (rna)
   Stopped,        ///< at rest at the stop point (value = estimated error, m)
-  SamplingStarted,
   UploadStarted,
   UploadIncomplete,  ///< records given up by the session (value = count)
   DoneSent,          ///< Done-Transmission (re)sent
@@ -202,7 +199,7 @@ class Navigator {
   void handleAdverts(const NavigatorInputs& in, uint32_t nowMs, NavigatorOutputs& out);
   bool moveToTarget(const NavigatorInputs& in, NavigatorOutputs& out);
   void arrive(const NavigatorInputs& in, uint32_t nowMs, NavigatorOutputs& out);
-  void afterNode(float odometryM, uint32_t nowMs, NavigatorOutputs& out);
+  void afterNode(uint32_t nowMs, NavigatorOutputs& out);
   bool acceptCommand(const RelayCommand& command, NavigatorOutputs& out);
   void note(NavigatorOutputs& out, NavEvent event, float value = 0.0f);
   float missingMarginM() const;

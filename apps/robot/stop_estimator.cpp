@@ -139,6 +139,25 @@ void StopEstimator::computePeak() {
   // of one noisy sample counts little): the robot passes beneath at one speed, and the packet
   // losses fall off alike on both sides.
   const float thresholdDb = maxDb_ - config_.peakWindowDb;
+  // A profile cut off on one side (the leg began within the node's range, or the window ended
+  // first) has a lopsided centre: no fix then. Its first and last bins must be well below the
+  // maximum.
+  int16_t first = -1;
+  int16_t last = -1;
+  for (uint8_t i = 0; i < kBins; ++i) {
+    if (binCount_[i] != 0) {
+      if (first < 0) {
+        first = static_cast<int16_t>(i);
+      }
+      last = static_cast<int16_t>(i);
+    }
+  }
+  const float edgeDb = maxDb_ - config_.peakEdgeDropDb;
+  if (first < 0 ||
+      static_cast<float>(binSumDb_[first]) / static_cast<float>(binCount_[first]) > edgeDb ||
+      static_cast<float>(binSumDb_[last]) / static_cast<float>(binCount_[last]) > edgeDb) {
+    return;
+  }
   float weightSum = 0.0f;
   float momentSum = 0.0f;
   uint16_t samples = 0;

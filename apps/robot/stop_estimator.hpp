@@ -35,7 +35,10 @@ struct StopEstimatorConfig {
   /// Bins within this of the maximum weigh into the centroid, by their excess over it times
   /// their sample count.
   float peakWindowDb = 4.0f;
-  uint8_t peakMinSamples = 20;  ///< fewer RSS samples in the window: no peak fix
+  uint8_t peakMinSamples = 20;
+  /// The profile's first and last bins must lie this far below its maximum (else it was cut
+  /// off on a side: no fix).
+  float peakEdgeDropDb = 2.0f;  ///< fewer RSS samples in the window: no peak fix
   /// Rangefinder readings count when at most this much beyond the mapped sight, m.
   float rangeUseM = 1.5f;
   uint8_t rangeMinReadings = 5;

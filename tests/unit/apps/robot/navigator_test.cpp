@@ -246,13 +246,29 @@ TEST(NavigatorTest, TheWholeProcedureAtABendThenATeeRunThenTheEnd) {
   // The end: stop short of the cap, mission complete.
   w.advertising[1] = false;
   ASSERT_TRUE(w.runUntil([](const NavigatorOutputs& o) { return o.event == NavEvent::Stopped; }));
-  EXPECT_EQ(w.last.state, NavState::Done);
   EXPECT_NEAR(w.odometryM, 12.0, 0.02);
+  EXPECT_TRUE(w.last.startSampling);  // the end's node is sampled too
+  EXPECT_TRUE(w.step().sendRecords);
+  EXPECT_TRUE(w.step().sendDoneTransmission);
+  EXPECT_EQ(w.last.state, NavState::Done);  // no command to wait for
   EXPECT_EQ(w.step().event, NavEvent::MissionComplete);
   EXPECT_EQ(w.step().event, NavEvent::None);
   EXPECT_EQ(w.last.command.phase, MotionPhase::HoldStill);
   EXPECT_EQ(w.nav.counters().nodesVisited, 3);
   EXPECT_EQ(w.nav.counters().turnsCompleted, 1);
+}
+
+TEST(NavigatorTest, AShortNextLegStartsBeforeItIsOverrun) {
+  robot::MissionMap map = bendTeeEnd();
+  map.nodes[1].legMm = 1000;  // the tee 1 m after the bend's stop point
+  World w(map);
+  w.start();
+  ASSERT_TRUE(w.runUntilState(NavState::Depart));
+  ASSERT_TRUE(
+      w.runUntil([](const NavigatorOutputs& o) { return o.event == NavEvent::LegStarted; }));
+  EXPECT_LE(w.last.sinceLastNodeM, 0.5f + 0.03f);  // half the leg, not the 2 m
+  ASSERT_TRUE(w.runUntil([](const NavigatorOutputs& o) { return o.event == NavEvent::Stopped; }));
+  EXPECT_NEAR(w.odometryM, 6.0, 0.03);
 }
 
 TEST(NavigatorTest, UnknownRnaIsIgnoredAndCounted) {

@@ -164,6 +164,23 @@ TEST(StopEstimatorTest, AnIsolatedEarlyPacketDoesNotOpenTheWindow) {
   EXPECT_NEAR(e.targetM(), 110.0f, 0.02f);
 }
 
+TEST(StopEstimatorTest, AProfileCutOffOnOneSideGivesNoFix) {
+  // The leg began 0.5 m before the antenna, inside its range: the rising side is missing and
+  // a centroid would lie late. Dead reckoning is kept instead.
+  StopEstimator e;
+  e.begin(kTeeRun, 0.0f);
+  for (double x = 5.5; x < 8.0 && !e.isPeakDone(); x += 0.003) {
+    const double h = x - 6.0;
+    if (std::abs(h) < 1.0) {
+      e.addRss(static_cast<float>(x), static_cast<int16_t>(std::lround(-76.0 - 5.0 * h * h)));
+    }
+    e.update(static_cast<float>(x));
+  }
+  EXPECT_TRUE(e.isPeakDone());
+  EXPECT_TRUE(e.peakFailed());
+  EXPECT_EQ(e.fix(), StopFix::Odometry);
+}
+
 TEST(StopEstimatorTest, TheProfileIsFrozenOnceUsed) {
   StopEstimator e;
   runPass(kTeeRun, {6.0, 1.0, 1.5, 0.0}, 9, e);
