@@ -10,3 +10,6 @@ pipenav_avr_test_image(pipenav-control-bench SOURCES control_bench_image.cpp
                        LIBRARIES pipenav_apps_robot pipenav_drivers pipenav_kernel)
 pipenav_avr_test_image(pipenav-control-trace SOURCES control_trace_image.cpp
                        LIBRARIES pipenav_apps_robot pipenav_drivers pipenav_kernel)
+pipenav_avr_test_image(pipenav-navigator-bench SOURCES navigator_bench_image.cpp
+                       LIBRARIES pipenav_apps_robot pipenav_apps_common pipenav_drivers
+                                 pipenav_kernel)
