@@ -8,6 +8,7 @@ pipenav_firmware_library(pipenav_apps_common
 pipenav_firmware_library(pipenav_apps_robot SOURCES robot/sensor_fit.cpp robot/motion_command_frame.cpp
                          robot/control/attitude_observer.cpp robot/control/wheel_pid.cpp
                          robot/control/stabiliser.cpp robot/control/motion_controller.cpp
+                         robot/control/health_monitor.cpp
                          robot/motion_console.cpp
                          LIBRARIES pipenav_drivers pipenav_apps_common pipenav_link)
 

@@ -220,6 +220,7 @@ __attribute__((always_inline)) inline void App::control() {
   in.imuFresh = isImuSampleFresh_;
   isImuSampleFresh_ = false;
   in.batteryV = battery_.status() == drivers::SensorStatus::Ok ? battery_.value() : 12.0f;
+  in.batteryReadingV = robot::batteryReadingV(battery_);  // failsafes (docs/control.md)
   controlOutputs_ = controller_.step(in, kControlPeriodS);
 
   if (controlOutputs_.armBridges) {

@@ -57,4 +57,19 @@ drivers::SensorCalibration batteryCalibration() {
   return calibration;
 }
 
+float batteryReadingV(const drivers::SensorChannel& battery) {
+  switch (battery.status()) {
+    case drivers::SensorStatus::Ok:
+      return battery.value();
+    case drivers::SensorStatus::Saturated:
+    case drivers::SensorStatus::BelowRange:
+    case drivers::SensorStatus::AboveRange:
+      return battery.rawValue();
+    case drivers::SensorStatus::NoSample:
+    case drivers::SensorStatus::BadCalibration:
+      break;
+  }
+  return -1.0f;
+}
+
 }  // namespace robot

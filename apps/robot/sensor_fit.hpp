@@ -24,4 +24,11 @@ drivers::SensorCalibration waterSensorCalibration(uint8_t index);
 /// from empty to full), so BelowRange is the low-battery signal.
 drivers::SensorCalibration batteryCalibration();
 
+/// The battery channel's reading for the controller's low-battery failsafe
+/// (ControlInputs::batteryReadingV), V: the filtered value when Ok; the latest sample when it
+/// is out of the valid range or saturated (0 V for an ADC at 0: a flat or disconnected pack is
+/// a low reading, not a missing one); -1 (no reading) before the first sample or with a bad
+/// calibration.
+float batteryReadingV(const drivers::SensorChannel& battery);
+
 }  // namespace robot

@@ -225,12 +225,13 @@ def test_the_cost_bench_times_the_straight_and_the_turn_step(run_simavr):
     it must time what it says (512 straight steps, 256 turn steps that stay in the turn) and
     give figures of the right order. Not a timing bound: the figures are in docs/control.md."""
     elf = _require(BUILD / "robot" / "pipenav-control-bench.elf")
-    names = ("pnControlStepCount", "pnControlStepWorstCycles", "pnControlStepMedianCycles",
-             "pnTurnStepsInTurn", "pnTurnStepWorstCycles", "pnTurnStepMedianCycles",
+    names = ("pnControlStepCount", "pnControlStepsArmed", "pnControlStepWorstCycles",
+             "pnControlStepMedianCycles", "pnTurnStepsInTurn", "pnTurnStepWorstCycles", "pnTurnStepMedianCycles",
              "pnTurnEntryCycles")
     run = run_simavr(elf, 1.0, reads=names)
     r = run.reads
     assert r["pnControlStepCount"] == 512
+    assert r["pnControlStepsArmed"] == 512, "no failsafe stopped the straight section"
     assert r["pnTurnStepsInTurn"] == 256, "the turn section ran in the turn phase"
     assert 0 < r["pnControlStepMedianCycles"] <= r["pnControlStepWorstCycles"] + 64
     assert 0 < r["pnTurnStepMedianCycles"] <= r["pnTurnStepWorstCycles"] + 64

@@ -293,12 +293,13 @@ inline void AttitudeObserver::checkSlip(const float wheelRadPerS[3]) {
   const Real zPart = tiltZPerRad_ * phiRateRadPerS_;
   const Real zHalf = halfOf(zPart);
   const Real yPart = tiltYPerRad_ * psiRateRadPerS_;
-  Real corrected[3];
+  Real* corrected = corrected_;
   corrected[0] = wheelRadPerS[0] + zPart;
   corrected[1] = wheelRadPerS[1] - (yPart + zHalf);
   corrected[2] = wheelRadPerS[2] + (yPart - zHalf);
   const uint8_t middle = medianIndex(corrected);
   const Real median = corrected[middle];
+  correctedMedian_ = median;
   bool apart = false;
   for (uint8_t i = 0; i < 3; ++i) {
     if (i != middle && !absBelow(corrected[i] - median, slipThresholdRadPerS_)) {

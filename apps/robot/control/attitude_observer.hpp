@@ -113,6 +113,12 @@ class AttitudeObserver {
   /// slow work of its own can put it into the lightest slot.
   uint8_t slotRun() const { return static_cast<uint8_t>((slot_ + kSlots - 1U) & (kSlots - 1U)); }
 
+  /// The wheel speeds less the tilt-rate part the gyro predicts, rad/s, and their median, as
+  /// the latest slip check (slot 1) formed them: what each wheel reads with the body's motion
+  /// alone (HealthMonitor's encoder checks).
+  const Real* correctedWheelsRadPerS() const { return corrected_; }
+  Real correctedMedianRadPerS() const { return correctedMedian_; }
+
   /// observer_health flags of the latest step.
   uint8_t health() const { return health_; }
   bool attitudeValid() const { return (health_ & observer_health::kAttitudeInvalid) == 0; }
@@ -213,6 +219,8 @@ class AttitudeObserver {
   uint16_t gateClosedSteps_ = 0;  // slots the gate has been shut
   uint8_t slipSlots_ = 0;
   Real slipFreeSpeedMps_ = 0.0f;
+  Real corrected_[3] = {0.0f, 0.0f, 0.0f};
+  Real correctedMedian_ = 0.0f;
   uint8_t health_ = observer_health::kRollUnknown;
   uint8_t sampleHealth_ = 0;
 };

@@ -89,6 +89,39 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
     ++calibrationWaitSteps_;
     commanded = MotionPhase::Idle;
   }
+  // Failsafes (docs/control.md, "Failsafes"): the monitor's checks on this step's readings and
+  // the previous step's duties; a move does not start while a refusal lasts (the battery low,
+  // an implausible gyro, no usable IMU), and one under way stops on any of them, latched.
+  attitudeInvalidS_ = observer_.attitudeValid() ? 0.0f : attitudeInvalidS_ + periodS_;
+  ControlFault found = ControlFault::None;
+  const uint8_t slot = observer_.slotRun();
+  if (slot == HealthMonitor::kMotionSlot) {
+    HealthInputs health;
+    health.wheelRadPerS = in.wheelRadPerS;
+    health.correctedRadPerS = observer_.correctedWheelsRadPerS();
+    health.correctedMedianRadPerS = observer_.correctedMedianRadPerS();
+    health.dutyApplied = lastDuty_;
+    health.rampSpeedMps = rampSpeedMps_;
+    health.distanceM = observer_.distanceM();
+    health.active = active(phase_);
+    found = health_.checkMotion(health);
+  } else if (slot == HealthMonitor::kRestSlot) {
+    health_.checkRest(in.wheelRadPerS, observer_.phiRateRadPerS(), observer_.psiRateRadPerS(),
+                      in.batteryReadingV);
+  }
+  ControlFault refusal = health_.refusal();
+  if (refusal == ControlFault::None && lessF(config_.imuLossFaultS, attitudeInvalidS_)) {
+    refusal = ControlFault::ImuLost;
+  }
+  if (fault_ == ControlFault::None && active(phase_)) {
+    fault_ = found != ControlFault::None ? found : refusal;
+  }
+  ControlFault refused = ControlFault::None;
+  if (active(commanded) && fault_ == ControlFault::None && !active(phase_) &&
+      refusal != ControlFault::None) {
+    refused = refusal;
+    commanded = MotionPhase::Idle;
+  }
   if (commanded != commandPhase_ || commandIsNew_) {
     commandIsNew_ = false;
     commandPhase_ = commanded;
@@ -100,7 +133,6 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
       enter(commanded, in);
     }
   }
-  attitudeInvalidS_ = observer_.attitudeValid() ? 0.0f : attitudeInvalidS_ + periodS_;
 
   ControlOutputs out;
   out.fault = fault_;
@@ -108,9 +140,6 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
   out.stabiliserActive = false;
   out.observerHealth = observer_.health();
 
-  if (phase_ == MotionPhase::Turn && attitudeInvalidS_ > config_.imuLossFaultS) {
-    fault_ = ControlFault::ImuLost;
-  }
   if (fault_ == ControlFault::None && phase_ != MotionPhase::Idle) {
     stepActive(in, out);
   }
@@ -125,7 +154,7 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
     }
     out.armBridges = false;
     out.phase = MotionPhase::Idle;
-    out.fault = fault_;
+    out.fault = fault_ != ControlFault::None ? fault_ : refused;
     return out;
   }
   out.armBridges = true;

@@ -7,6 +7,7 @@
 #include <stdint.h>
 
 #include "apps/robot/control/attitude_observer.hpp"
+#include "apps/robot/control/health_monitor.hpp"
 #include "apps/robot/control/motion_command.hpp"
 #include "apps/robot/control/stabiliser.hpp"
 #include "apps/robot/control/wheel_pid.hpp"
@@ -20,14 +21,10 @@ struct ControlInputs {
   float gyroRadPerS[3];   ///< MPU-6050 rates in B, rad/s
   bool imuFresh;          ///< a new IMU sample arrived since the previous step
   float wheelRadPerS[3];  ///< wheel speeds (drivers::EncoderSpeeds), rad/s, + = forward
-  float batteryV;         ///< battery terminal voltage, V
-};
-
-/// Why the controller stopped on its own (latched until the command goes to Idle).
-enum class ControlFault : uint8_t {
-  None = 0,
-  TurnTimeout = 1,  ///< the turn did not reach its rotation within the time bound
-  ImuLost = 2,      ///< no usable IMU sample during a turn for longer than imuLossFaultS
+  float batteryV;         ///< battery terminal voltage for the duty scale, V
+  /// The battery reading for the low-battery failsafe, V (robot::batteryReadingV); negative:
+  /// no reading, not checked.
+  float batteryReadingV = -1.0f;
 };
 
 /// What one control step produces.
@@ -35,7 +32,7 @@ struct ControlOutputs {
   float duty[3];           ///< H-bridge duty per motor, -1..1 (0 when disarmed)
   bool armBridges;         ///< false: the app disables the H-bridges
   MotionPhase phase;       ///< the phase running now (TrackSpeed after a completed turn)
-  ControlFault fault;      ///< None unless the controller stopped itself
+  ControlFault fault;      ///< None unless the controller stopped itself or refuses to move
   bool turnComplete;       ///< the commanded turn reached its rotation (until the next command)
   bool stabiliserActive;   ///< the LQR correction is applied (straight phases, attitude valid)
   uint8_t observerHealth;  ///< observer_health flags
@@ -84,6 +81,7 @@ class MotionController {
   ControlOutputs step(const ControlInputs& in, float dtS);
 
   const AttitudeObserver& observer() const { return observer_; }
+  const HealthMonitor& health() const { return health_; }
   const Stabiliser& stabiliser() const { return stabiliser_; }
   const WheelPid& pid(uint8_t wheel) const { return pid_[wheel]; }
   /// Speed set-point after the ramp, m/s.
@@ -109,6 +107,7 @@ class MotionController {
 
   MotionControllerConfig config_;
   AttitudeObserver observer_;
+  HealthMonitor health_;
   Stabiliser stabiliser_;
   WheelPid pid_[3];
 

@@ -16,6 +16,7 @@
 volatile uint16_t pnControlStepWorstCycles = 0;
 volatile uint16_t pnControlStepMedianCycles = 0;
 volatile uint16_t pnControlStepCount = 0;
+volatile uint16_t pnControlStepsArmed = 0;      // of the timed straight steps, those still driving
 volatile uint16_t pnControlStepWorstIndex = 0;  // which step was the worst
 // The parts, each timed once after the run on the last input (for docs/control.md).
 volatile uint16_t pnObserverStepCycles = 0;
@@ -119,6 +120,7 @@ int main() {
       continue;
     }
     pnControlBenchChecksum = pnControlBenchChecksum + out.duty[0] + out.duty[1] + out.duty[2];
+    pnControlStepsArmed = pnControlStepsArmed + (out.armBridges ? 1 : 0);
     if (cycles > worst) {
       worst = cycles;
       pnControlStepWorstIndex = k;

@@ -21,7 +21,8 @@ add_executable(control_trace_replay_double control_trace_replay.cpp
                ${CMAKE_SOURCE_DIR}/apps/robot/control/attitude_observer.cpp
                ${CMAKE_SOURCE_DIR}/apps/robot/control/wheel_pid.cpp
                ${CMAKE_SOURCE_DIR}/apps/robot/control/stabiliser.cpp
-               ${CMAKE_SOURCE_DIR}/apps/robot/control/motion_controller.cpp)
+               ${CMAKE_SOURCE_DIR}/apps/robot/control/motion_controller.cpp
+               ${CMAKE_SOURCE_DIR}/apps/robot/control/health_monitor.cpp)
 target_compile_features(control_trace_replay_double PRIVATE cxx_std_17)
 # Deliberately double: float parameters and inputs are promoted, hence no -Wdouble-promotion.
 target_link_libraries(control_trace_replay_double PRIVATE pipenav_warnings)

@@ -67,14 +67,19 @@ TEST(MotionControllerTest, TrackSpeedRampsTheSetPointAndStartsFromZeroDuty) {
     out = c.step(in, kDt);
   }
   EXPECT_NEAR(c.rampedSpeedMps(), 0.2f, 0.002f) << "0.2 m/s^2";
-  for (int k = 0; k < 200; ++k) {
-    out = c.step(in, kDt);
-  }
-  EXPECT_FLOAT_EQ(c.rampedSpeedMps(), 0.3f);
-  // Wheels held at rest: the PIDs push forward, equally (no tilt).
+  // Wheels held at rest: the PIDs push forward, equally (no tilt). (Held so for 1 s more, the
+  // jam failsafe would stop them: HealthMonitorTest.)
   EXPECT_GT(out.duty[0], 0.2f);
   EXPECT_NEAR(out.duty[1], out.duty[0], 1e-4f);
   EXPECT_NEAR(out.duty[2], out.duty[0], 1e-4f);
+  for (int k = 0; k < 200; ++k) {
+    for (float& w : in.wheelRadPerS) {
+      w = static_cast<float>(c.rampedSpeedMps()) / 0.03f;  // now rolling with the set-point
+    }
+    out = c.step(in, kDt);
+  }
+  EXPECT_EQ(out.fault, ControlFault::None);
+  EXPECT_FLOAT_EQ(c.rampedSpeedMps(), 0.3f);
 }
 
 TEST(MotionControllerTest, TiltGivesZeroSumLqrCorrections) {
