@@ -74,17 +74,25 @@ World::World(const Scenario& scenario, uint64_t seed)
   updateEnvironment();
 }
 
-void World::setMotorDuty(int wheel, double duty) {
-  if (wheel < 0 || wheel >= kWheels) {
-    return;
+bool World::setMotorDuty(int wheel, double duty) {
+  // std::clamp passes a NaN through, and one NaN duty makes every state it touches NaN.
+  if (wheel < 0 || wheel >= kWheels || !std::isfinite(duty)) {
+    return false;
   }
   duty_[static_cast<std::size_t>(wheel)] = std::clamp(duty, -1.0, 1.0);
+  return true;
 }
 
-void World::setMotorDuties(const std::array<double, kWheels>& duties) {
+bool World::setMotorDuties(const std::array<double, kWheels>& duties) {
+  for (const double duty : duties) {
+    if (!std::isfinite(duty)) {
+      return false;
+    }
+  }
   for (int i = 0; i < kWheels; ++i) {
     setMotorDuty(i, duties[static_cast<std::size_t>(i)]);
   }
+  return true;
 }
 
 void World::updateEnvironment() {

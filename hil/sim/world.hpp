@@ -108,9 +108,11 @@ class World {
   uint64_t stepCount() const { return step_; }
   double stepS() const { return stepS_; }
 
-  /// H-bridge duty of motor `wheel` (0..2), -1..1 (clamped); sign is the direction.
-  void setMotorDuty(int wheel, double duty);
-  void setMotorDuties(const std::array<double, kWheels>& duties);
+  /// H-bridge duty of motor `wheel` (0..2), -1..1 (clamped); sign is the direction. A wheel
+  /// out of range or a duty that is not finite (NaN, inf) is refused: false, nothing changes.
+  bool setMotorDuty(int wheel, double duty);
+  /// All three, or (false) none if any is not finite.
+  bool setMotorDuties(const std::array<double, kWheels>& duties);
   void setPump(bool on) { pumpOn_ = on; }
 
   ImuSample readImu();

@@ -94,6 +94,36 @@ TEST(SimWorldTest, DrivesAgainstTheFlowAndTheEncodersGiveTheDistance) {
   EXPECT_NEAR(g.energyUsedJ / 3600.0 / 12.0 * 1000.0, g.chargeUsedMah, 0.1 * g.chargeUsedMah);
 }
 
+// A NaN or inf duty (or a wheel out of range) is refused whole and leaves the world as it was:
+// the same run as with the refused calls left out, bit for bit, and a finite state.
+TEST(SimWorldTest, NonFiniteDutiesAreRefusedAndNeverPoisonTheWorld) {
+  const Scenario sc = test::loadOrFail(test::scenarioPath("straight.yaml"));
+  World clean(sc, 3);
+  World probed(sc, 3);
+  const double bad[] = {std::nan(""), INFINITY, -INFINITY};
+  EXPECT_TRUE(clean.setMotorDuties({0.5, 0.5, 0.5}));
+  EXPECT_TRUE(probed.setMotorDuties({0.5, 0.5, 0.5}));
+  for (int k = 0; k < 3000; ++k) {
+    if (k % 500 == 0) {
+      for (const double b : bad) {
+        EXPECT_FALSE(probed.setMotorDuties({0.2, b, 0.2})) << "all or none";
+        EXPECT_FALSE(probed.setMotorDuty(k % 3, b));
+      }
+      EXPECT_FALSE(probed.setMotorDuty(3, 0.1)) << "no wheel 3";
+      EXPECT_FALSE(probed.setMotorDuty(-1, 0.1));
+    }
+    clean.step();
+    probed.step();
+  }
+  const GroundTruth a = clean.groundTruth();
+  const GroundTruth b = probed.groundTruth();
+  EXPECT_TRUE(std::isfinite(b.speedMps));
+  EXPECT_GT(b.speedMps, 0.1);
+  EXPECT_TRUE(bitIdentical(a.speedMps, b.speedMps));
+  EXPECT_TRUE(bitIdentical(a.position.routeDistanceM, b.position.routeDistanceM));
+  EXPECT_TRUE(std::isfinite(b.batteryVoltageV));
+}
+
 TEST(SimWorldTest, StopsAreRecordedWithTheirPosition) {
   const Scenario sc = test::loadTextOrFail(R"(
 name: still-water
