@@ -1,8 +1,12 @@
 """World faults (a scenario's `faults:` list) reach the firmware through its device fakes and
-real drivers in pipenav-sil: the battery ADC, the CC1200 RX FIFO."""
+real drivers in pipenav-sil: the battery ADC, the CC1200 RX FIFO, the MPU-6050 registers, the
+encoder edges. The firmware's failsafes (docs/control.md, "Failsafes") answer each motion fault
+with its fault code in the devices line and the bridges off, within the latency stated there;
+the world's ground truth shows the robot held."""
 # SPDX-License-Identifier: Apache-2.0
 from __future__ import annotations
 
+import csv
 import json
 import re
 import subprocess
@@ -14,37 +18,58 @@ from conftest import BUILD, ROOT
 
 SIL = BUILD / "host" / "hil" / "sil" / "pipenav-sil"
 BENCH = ROOT / "hil" / "scenarios" / "single-junction.yaml"  # dry pipe, relay heard all along
+# Driving: 0.2 m/s in a dry 14-in pipe from 0 s (moving from about 2 s, after the gyro
+# calibration), wheel 1 on top; the drive comes from wheel 0 (wheels 1 and 2 near 0 duty).
+DRIVING = ROOT / "hil" / "scenarios" / "table3-2.yaml"
+BEND = ROOT / "hil" / "scenarios" / "turn-bend90.yaml"  # the turn command at 2 m, about 10 s
+FAULT_AT_S = 8.0
 
 
-def run_with_faults(tmp_path: Path, faults: str) -> tuple[dict, str]:
+def run_with_faults(tmp_path: Path, faults: str, base: Path = BENCH,
+                    seconds: float = 5) -> tuple[dict, str, list[dict]]:
     if not SIL.exists():
         pytest.fail(f"{SIL} is missing: run scripts/build host", pytrace=False)
     scenario = tmp_path / "faulty.yaml"
-    scenario.write_text(BENCH.read_text() + faults)
+    scenario.write_text(base.read_text() + faults)
     report = tmp_path / "report.json"
     console = tmp_path / "console.log"
     proc = subprocess.run(
-        [str(SIL), str(scenario), "--seconds", "5", "--json", str(report), "--console", str(console)],
+        [str(SIL), str(scenario), "--seconds", str(seconds), "--json", str(report), "--console",
+         str(console), "--csv", str(tmp_path)],
         capture_output=True, text=True, timeout=60, cwd=ROOT,
     )
     assert proc.returncode in (0, 1), proc.stderr
-    return json.loads(report.read_text()), console.read_text()
+    with open(tmp_path / "trajectory.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    return json.loads(report.read_text()), console.read_text(), rows
 
 
 def last_devices(console: str) -> str:
     return [line for line in console.splitlines() if line.startswith("devices ")][-1]
 
 
+def disarmed_from_s(rows: list[dict], after_s: float) -> float | None:
+    """The time from which every duty the world got stayed 0 to the end (after `after_s`)."""
+    since = None
+    for row in rows:
+        t = float(row["time_s"])
+        if t < after_s:
+            continue
+        idle = all(float(row[f"duty{i}"]) == 0.0 for i in range(3))
+        since = (since if since is not None else t) if idle else None
+    return since
+
+
 def test_radio_loss_halves_the_packets_reaching_the_rx_fifo(tmp_path):
-    clean, _ = run_with_faults(tmp_path, "")
-    lossy, _ = run_with_faults(tmp_path, "faults:\n  - {kind: radioLoss, atS: 0, lossRate: 0.5}\n")
+    clean, _, _ = run_with_faults(tmp_path, "")
+    lossy, _, _ = run_with_faults(tmp_path, "faults:\n  - {kind: radioLoss, atS: 0, lossRate: 0.5}\n")
     assert clean["link"]["radio_packets_into_rx_fifo"] == 50
     assert 15 <= lossy["link"]["radio_packets_into_rx_fifo"] <= 35
 
 
 def test_corrupt_packets_fail_the_firmware_crc_check(tmp_path):
-    _, clean = run_with_faults(tmp_path, "")
-    report, corrupt = run_with_faults(
+    _, clean, _ = run_with_faults(tmp_path, "")
+    report, corrupt, _ = run_with_faults(
         tmp_path, "faults:\n  - {kind: radioCorruption, atS: 0, bitErrorRate: 0.01}\n")
     # Every packet still reaches the FIFO; those with bit errors carry CRC_OK = 0 and the
     # firmware does not count them as received.
@@ -55,8 +80,62 @@ def test_corrupt_packets_fail_the_firmware_crc_check(tmp_path):
 
 
 def test_battery_sag_shows_in_the_firmware_battery_reading(tmp_path):
-    _, clean = run_with_faults(tmp_path, "")
-    _, sagging = run_with_faults(tmp_path, "faults:\n  - {kind: batterySag, atS: 1, sagV: 2}\n")
+    _, clean, _ = run_with_faults(tmp_path, "")
+    _, sagging, _ = run_with_faults(tmp_path, "faults:\n  - {kind: batterySag, atS: 1, sagV: 2}\n")
     before = float(re.search(r"battery_v=([\d.]+)", last_devices(clean)).group(1))
     after = float(re.search(r"battery_v=([\d.]+)", last_devices(sagging)).group(1))
     assert after == pytest.approx(before - 2.0, abs=0.1)
+
+
+def test_a_clean_drive_keeps_the_bridges_armed_without_a_fault(tmp_path):
+    _, console, rows = run_with_faults(tmp_path, "", DRIVING, seconds=FAULT_AT_S + 6)
+    assert " motors=armed phase=1 fault=0 " in last_devices(console)
+    assert disarmed_from_s(rows, FAULT_AT_S) is None
+
+
+# (fault, code, latency bound in s): docs/control.md, "Failsafes". A driven wheel's encoder
+# fault is confirmed in 0.24 s; an undriven one's after 0.75 m of travel (3.75 s at 0.2 m/s);
+# the battery after 2 s below 10.5 V (3.98 V: the issue's case; 0 V: a flat pack, the ADC at 0).
+MOTION_FAULTS = [
+    ("encoderStuck, wheel: 0", 3, 0.5),
+    ("encoderStuck, wheel: 1", 3, 4.3),
+    ("encoderReversed, wheel: 0", 4, 0.5),
+    ("encoderReversed, wheel: 2", 4, 4.3),
+    ("batterySag, sagV: 8.9", 7, 2.5),
+    ("batterySag, sagV: 13", 7, 2.5),
+]
+
+
+@pytest.mark.parametrize("fault,code,latency_s", MOTION_FAULTS,
+                         ids=[f[0].replace(", ", "-").replace(": ", "") for f in MOTION_FAULTS])
+def test_a_motion_fault_disarms_the_bridges_with_its_code(tmp_path, fault, code, latency_s):
+    faults = f"faults:\n  - {{kind: {fault}, atS: {FAULT_AT_S}}}\n"
+    report, console, rows = run_with_faults(tmp_path, faults, DRIVING, seconds=FAULT_AT_S + 6)
+    assert f" motors=disarmed phase=0 fault={code} " in last_devices(console), last_devices(console)
+    stopped = disarmed_from_s(rows, FAULT_AT_S)
+    assert stopped is not None, "the duties stay 0 to the end"
+    assert stopped - FAULT_AT_S <= latency_s, stopped
+    assert report["ground_truth"]["speed_mps"] == pytest.approx(0.0, abs=0.01), "held"
+    assert not report["ground_truth"]["jammed"]
+
+
+def test_a_20_deg_s_gyro_bias_from_boot_refuses_to_move(tmp_path):
+    report, console, rows = run_with_faults(
+        tmp_path, "faults:\n  - {kind: imuBias, atS: 0, axis: z, gyroBiasDegps: 20}\n", DRIVING,
+        seconds=8)
+    assert " motors=disarmed phase=0 fault=6 " in last_devices(console), last_devices(console)
+    assert disarmed_from_s(rows, 0.0) == pytest.approx(0.0, abs=0.02), "never driven"
+    assert report["ground_truth"]["route_distance_m"] == pytest.approx(0.5, abs=0.01)
+
+
+def test_an_imu_frozen_before_a_bend_stops_the_turn_instead_of_jamming(tmp_path):
+    # The world repeats one sample (the native board's MPU-6050 fake adds its few LSB of noise,
+    # so the driver's identical-burst rule does not see it): the gyro shows no rotation while
+    # the wheels roll through the bend. Without the failsafe the robot jams at 30 deg of tilt.
+    report, console, rows = run_with_faults(
+        tmp_path, "faults:\n  - {kind: imuStuck, atS: 5}\n", BEND, seconds=20)
+    assert " motors=disarmed phase=0 fault=8 " in last_devices(console), last_devices(console)
+    assert not report["ground_truth"]["jammed"]
+    stopped = disarmed_from_s(rows, 5.0)
+    turn_at = next(float(r["time_s"]) for r in rows if r["turn_rotation_deg"] != "")
+    assert stopped is not None and 0.0 <= stopped - turn_at <= 1.0, (turn_at, stopped)

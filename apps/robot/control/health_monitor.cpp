@@ -52,8 +52,10 @@ inline void HealthMonitor::checkGyro(const float wheelRadPerS[3], Real phiRateRa
 inline void HealthMonitor::checkBattery(float readingV) {
   if (orderKey(readingV) < 0) {
     batterySlots_ = 0;  // no reading: no verdict either way
+    batteryBelow_ = false;
     return;
   }
+  batteryBelow_ = lessF(readingV, kBatteryLowV);
   const bool beyond = batteryLow_ ? !lessF(readingV, kBatteryRecoverV)  // good again
                                   : lessF(readingV, kBatteryLowV);      // low
   batterySlots_ = beyond ? increment(batterySlots_) : 0;

@@ -23,6 +23,7 @@ enum class ControlFault : uint8_t {
   Jammed = 5,           ///< driven hard, but no wheel turns (or every encoder is lost)
   GyroBias = 6,         ///< at a standstill the gyro reports a rate no resting body can have
   BatteryLow = 7,       ///< the battery reading stayed below kBatteryLowV
+  TurnDiverged = 8,     ///< a turn's gyro rotation and its odometry plan drifted apart
 };
 
 namespace health_detail {
@@ -119,6 +120,7 @@ class HealthMonitor {
   uint8_t faultWheel_ = 0xFF;
   bool gyroImplausible_ = false;
   bool batteryLow_ = false;
+  bool batteryBelow_ = false;  // the latest reading under kBatteryLowV (not debounced)
 };
 
 // The checks of kMotionSlot, inline: the controller's step builds HealthInputs for them on the
@@ -200,7 +202,9 @@ inline ControlFault HealthMonitor::checkJam(const HealthInputs& in) {
         stopped && absBelow(static_cast<Real>(in.wheelRadPerS[i]), health_detail::kStoppedRadPerS);
     driven = driven || !absBelow(in.dutyApplied[i], health_detail::kJamDuty);
   }
-  jamChecks_ = stopped && driven ? health_detail::increment(jamChecks_) : 0;
+  // Below the low-battery threshold the wheels stop for want of voltage: the battery rule
+  // names that cause (its 2 s debounce outlasts the jam's 1 s).
+  jamChecks_ = stopped && driven && !batteryBelow_ ? health_detail::increment(jamChecks_) : 0;
   return jamChecks_ >= kJamConfirmChecks ? ControlFault::Jammed : ControlFault::None;
 }
 

@@ -11,7 +11,8 @@ namespace {
 
 constexpr float kSqrt3Over2 = 0.866025404f;
 constexpr float kMinTurnSpeedMps = 0.02f;
-constexpr uint8_t kBatterySlot = 0;  // AttitudeObserver::slotRun() with the least work
+constexpr float kQuietTurnRadPerS = 0.05f;  // below any turn's rate (TurnDiverged)
+constexpr uint8_t kBatterySlot = 0;         // AttitudeObserver::slotRun() with the least work
 
 bool active(MotionPhase phase) { return phase != MotionPhase::Idle; }
 
@@ -387,7 +388,8 @@ void MotionController::stepTurn(float wheelSetpointRadPerS[3]) {
   turnRateRadPerS_ +=
       clampF(plannedRate - turnRateRadPerS_, -turnRateSlewPerStep_, turnRateSlewPerStep_);
   const float gain = config_.turnRotationGainPerS;
-  const float rateCommand = turnRateRadPerS_ + gain * (planned - turnRotationRad_);
+  const float lag = planned - turnRotationRad_;
+  const float rateCommand = turnRateRadPerS_ + gain * lag;
   // The tilt t = (psi, phi) across the turn axis n, t - (t . n) n, is steered back to zero at
   // the same rate gain (the pipe does not turn that way): omega = n (rate + k t.n) - k t.
   const float psi = observer_.psiRad();
@@ -415,6 +417,15 @@ void MotionController::stepTurn(float wheelSetpointRadPerS[3]) {
   }
   if (turnSteps_ > turnTimeoutSteps_) {
     fault_ = ControlFault::TurnTimeout;
+  } else if (!absBelow(lag, config_.turnDivergenceRad) &&
+             absBelow(observer_.psiRateRadPerS(), kQuietTurnRadPerS) &&
+             absBelow(observer_.phiRateRadPerS(), kQuietTurnRadPerS)) {
+    // The plan more than the bound ahead while the gyro shows no rate at all (a turn in
+    // progress is at least v / R = 0.06 rad/s: 0.05 m/s in 1.5 D of 22 in): a frozen gyro, or
+    // one that answers with the same sample, whose turn the rotation feedback would drive into
+    // the wall (30 deg of tilt about a second later). A body that lags while it moves, as in
+    // the surge at a dry branch opening (the odometry runs ahead), goes on.
+    fault_ = ControlFault::TurnDiverged;
   }
 }
 

@@ -54,6 +54,9 @@ struct MotionControllerConfig {
   float turnRateSlewRadPerS2 = 1.0f;    ///< slew of the generator's feed-forward turn rate
   float turnToleranceRad = 0.0872665f;  ///< 5 deg: the turn is complete within this
   float turnTimeMarginS = 3.0f;         ///< bound = 2 x planned duration + this
+  /// A turn whose planned rotation is more than this ahead of (or behind) the measured one
+  /// while the gyro shows no rate faults (TurnDiverged), rad: 10 deg.
+  float turnDivergenceRad = 0.174533f;
   float imuLossFaultS = 0.1f;
   /// The first move waits at most this long for the gyro bias calibration, s (< 300).
   float calibrationWaitS = 3.0f;

@@ -185,6 +185,13 @@ TEST(HealthMonitorTest, DrivenHardWithoutAnyWheelTurningIsAJam) {
   });
   EXPECT_EQ(fault, ControlFault::Jammed);
   EXPECT_NEAR(t, 1.02f, kWheelCheckS) << "docs/control.md: 1 s";
+  // With the battery reading under its threshold the wheels stop for want of voltage: the
+  // battery rule names that (after its own debounce), not the jam rule.
+  MotionRig flat;
+  const float wheels[3] = {0.0f, 0.0f, 0.0f};
+  flat.monitor.checkRest(wheels, 0.0f, 0.0f, 0.0f);
+  EXPECT_GT(secondsToFault(flat, 0.2f, 5.0f, &fault, [](MotionRig& r) { r.roll(0.0f, 0.8f); }),
+            5.0f);
   // A start from rest with a moderate duty and a set-point still ramping is not one.
   MotionRig starting;
   EXPECT_GT(secondsToFault(starting, 0.2f, 5.0f, &fault, [](MotionRig& r) { r.roll(0.0f, 0.3f); }),

@@ -245,7 +245,11 @@ TEST(MotionControllerTest, TurnThatCannotCompleteFaultsAfterItsBoundAndIdleClear
   const float bound = c.turnTimeoutS();
   int steps = 1;
   while (out.fault == ControlFault::None && steps < 10000) {
-    out = c.step(in, kDt);  // the gyro sees no rotation: the body is stuck
+    // The body follows the pipe (about +y for a left turn) but stops 8 deg short: within the
+    // divergence bound of the plan, never within the 5-deg completion tolerance.
+    const bool short8 = c.turnRotationRad() < 0.25f * kPi - 8.0f * kPi / 180.0f;
+    in.gyroRadPerS[1] = short8 ? 0.15f / 0.5334f : 0.0f;
+    out = c.step(in, kDt);
     ++steps;
   }
   EXPECT_EQ(out.fault, ControlFault::TurnTimeout);
@@ -285,9 +289,9 @@ TEST(MotionControllerTest, ATurnUpHoldsThePitchUntilItEndsAnyWay) {
     ControlInputs in = rollingInto(c, MotionCommand{MotionPhase::Turn, 0.15f, 0.25f * kPi, 0.0f});
     ControlOutputs out = c.step(in, kDt);
     for (int k = 0; k < 10000 && out.fault == ControlFault::None; ++k) {
-      out = c.step(in, kDt);  // no rotation: the turn times out
+      out = c.step(in, kDt);  // no rotation: the turn diverges from its plan
     }
-    ASSERT_EQ(out.fault, ControlFault::TurnTimeout);
+    ASSERT_EQ(out.fault, ControlFault::TurnDiverged);
     EXPECT_FALSE(c.observer().pitchHeld()) << "faulted, the command still Turn";
   }
   {
@@ -320,6 +324,24 @@ TEST(MotionControllerTest, ANewTurnCommandRestartsTheTurnOnTheNextFittingsGeomet
   EXPECT_EQ(out.phase, MotionPhase::Turn);
   EXPECT_NEAR(c.turnElapsedS(), kDt, 1e-4f) << "restarted";
   EXPECT_NEAR(c.turnTimeoutS(), 2.0f * 0.5f * kPi * 0.1715f / 0.15f + 3.0f, 1e-3f);
+}
+
+// The gyro sees no rotation while the wheels roll through the fitting (a frozen IMU that still
+// answers, or a body that slides): the rotation feedback would turn the body into the wall, so
+// the turn stops once the plan is 10 deg ahead, 0.62 s into the 1.5-D bend at 0.15 m/s.
+TEST(MotionControllerTest, ATurnTheGyroDoesNotSeeDivergesAndStops) {
+  MotionController c;
+  ControlInputs in =
+      rollingInto(c, MotionCommand{MotionPhase::Turn, 0.15f, 0.5f * kPi, -0.5f * kPi});
+  ControlOutputs out = c.step(in, kDt);
+  int steps = 1;
+  while (out.fault == ControlFault::None && steps < 2000) {
+    out = c.step(in, kDt);
+    ++steps;
+  }
+  EXPECT_EQ(out.fault, ControlFault::TurnDiverged);
+  EXPECT_NEAR(steps * kDt, 10.0f * kPi / 180.0f * 0.5334f / 0.15f, 0.05f);
+  EXPECT_FALSE(out.armBridges);
 }
 
 TEST(MotionControllerTest, LosingTheImuDuringATurnFaults) {
