@@ -58,13 +58,14 @@ struct HealthInputs {
 };
 
 /// The checks in two of the observer's slots (50 Hz each): the encoders (one wheel a time) and
-/// the jam in kMotionSlot, after the slip check has formed the corrected wheels (slot 1) and in
-/// the lightest step; the gyro at a standstill and the battery in kRestSlot. Integer compares
-/// of the IEEE bits and saturating counters, two float additions at a standstill. Pure logic.
+/// the jam in kMotionSlot, on the corrected wheels of the slip check one step before (slot 1);
+/// the gyro at a standstill and the battery in kRestSlot. The slots are the ones where the
+/// AVR's worst step grew least (docs/control.md, "AVR cost"). Integer compares of the IEEE bits
+/// and saturating counters, two float additions at a standstill. Pure logic.
 class HealthMonitor {
  public:
-  static constexpr uint8_t kMotionSlot = 3;
-  static constexpr uint8_t kRestSlot = 1;
+  static constexpr uint8_t kMotionSlot = 2;
+  static constexpr uint8_t kRestSlot = 0;
   /// Checks of a wheel (one each 60 ms) a driven wheel's encoder fault must persist: 0.24 s.
   static constexpr uint8_t kEncoderConfirmChecks = 4;
   /// A wheel that reads stalled or reversed while it is hardly driven may be over a branch
