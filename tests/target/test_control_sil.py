@@ -144,7 +144,9 @@ def test_turn_through_a_fitting_succeeds_and_returns_to_phase1(
 def test_a_turn_on_the_wrong_geometry_is_seen(tmp_path):
     """The geometry matters: the 9-in tee branch commanded as a 14-in long bend (the image's
     boot geometry) does not come out aligned, so the test above would see a command that lost
-    its geometry on the way."""
+    its geometry on the way. The body wedges part-way (about 58 of 90 deg) while the plan goes
+    on; before the failsafes it then jammed, now the turn stops on `TurnDiverged` (fault 8,
+    docs/control.md "Failsafes") with the robot held inside the fitting."""
     text = (ROOT / "hil" / "scenarios" / "turn-tee-pipe9.yaml").read_text()
     wrong = text.replace("pipeDiameterIn: 9,", "pipeDiameterIn: 14,").replace(
         "turnRadiusDiameters: 0.75", "turnRadiusDiameters: 1.5")
@@ -152,12 +154,16 @@ def test_a_turn_on_the_wrong_geometry_is_seen(tmp_path):
     scenario = tmp_path / "wrong-geometry.yaml"
     scenario.write_text(wrong)
     report_path = tmp_path / "report.json"
+    console = tmp_path / "console.log"
     proc = subprocess.run(
-        [str(SIL), str(scenario), "--json", str(report_path), "--console", "/dev/null"],
+        [str(SIL), str(scenario), "--json", str(report_path), "--console", str(console)],
         capture_output=True, text=True, timeout=120, cwd=ROOT,
     )
-    assert proc.returncode == 1 and "the robot jammed" in proc.stderr, proc.stderr
+    assert proc.returncode == 1 and "fitting tee1" in proc.stderr, proc.stderr
     report = json.loads(report_path.read_text())
     assert report["result"] == "fail"
     turns = report["control"]["turns"]
-    assert len(turns) == 1 and turns[0]["outcome"] == "jammed", turns
+    assert len(turns) == 1 and turns[0]["outcome"] != "succeeded", turns
+    devices = [l for l in console.read_text().splitlines() if l.startswith("devices ")][-1]
+    assert " motors=disarmed phase=0 fault=8 " in devices, devices
+    assert not report["ground_truth"]["jammed"], "held before it jams"
