@@ -61,11 +61,11 @@ float batteryReadingV(const drivers::SensorChannel& battery) {
   switch (battery.status()) {
     case drivers::SensorStatus::Ok:
       return battery.value();
-    case drivers::SensorStatus::Saturated:
     case drivers::SensorStatus::BelowRange:
     case drivers::SensorStatus::AboveRange:
       return battery.rawValue();
-    case drivers::SensorStatus::NoSample:
+    case drivers::SensorStatus::Saturated:  // the ADC at 0 or full scale: the sense line, not
+    case drivers::SensorStatus::NoSample:   // the pack (a pack at 0 V would not run the MCU)
     case drivers::SensorStatus::BadCalibration:
       break;
   }

@@ -26,9 +26,9 @@ drivers::SensorCalibration batteryCalibration();
 
 /// The battery channel's reading for the controller's low-battery failsafe
 /// (ControlInputs::batteryReadingV), V: the filtered value when Ok; the latest sample when it
-/// is out of the valid range or saturated (0 V for an ADC at 0: a flat or disconnected pack is
-/// a low reading, not a missing one); -1 (no reading) before the first sample or with a bad
-/// calibration.
+/// is out of the valid range; -1 (no reading) before the first sample, with a bad calibration
+/// or with the ADC saturated (at 0 it is the sense line that is open: a pack at 0 V would not
+/// run the MCU; simavr's ADC reads 0 too).
 float batteryReadingV(const drivers::SensorChannel& battery);
 
 }  // namespace robot

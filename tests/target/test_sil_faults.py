@@ -95,14 +95,17 @@ def test_a_clean_drive_keeps_the_bridges_armed_without_a_fault(tmp_path):
 
 # (fault, code, latency bound in s): docs/control.md, "Failsafes". A driven wheel's encoder
 # fault is confirmed in 0.24 s; an undriven one's after 0.75 m of travel (3.75 s at 0.2 m/s);
-# the battery after 2 s below 10.5 V (3.98 V: the case; 0 V: a flat pack, the ADC at 0).
+# the battery after 2 s below 10.5 V (3.98 V: the case; 10.2 V: robot.yaml's pack at
+# 0 % charge). With no voltage at all (the ADC at 0 reads as no reading: an open sense line) the
+# wheels stop for want of it and the jam rule answers after 1 s.
 MOTION_FAULTS = [
     ("encoderStuck, wheel: 0", 3, 0.5),
     ("encoderStuck, wheel: 1", 3, 4.3),
     ("encoderReversed, wheel: 0", 4, 0.5),
     ("encoderReversed, wheel: 2", 4, 4.3),
     ("batterySag, sagV: 8.9", 7, 2.5),
-    ("batterySag, sagV: 13", 7, 2.5),
+    ("batterySag, sagV: 2.7", 7, 4.5),  # in range: the channel's 1-s filter first
+    ("batterySag, sagV: 13", 5, 2.0),
 ]
 
 

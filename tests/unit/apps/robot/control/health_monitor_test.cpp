@@ -242,8 +242,8 @@ TEST(HealthMonitorTest, BatteryLowIsDebouncedWithHysteresis) {
   EXPECT_TRUE(m.batteryLow()) << "10.8 V is inside the hysteresis";
   rest(m, debounceS + 0.1f, 0.0f, 0.0f, 11.2f);
   EXPECT_FALSE(m.batteryLow());
-  // Short dips (a load step) do not trip; a reading of 0 V (flat pack, ADC at 0) does; no
-  // reading (-1) decides nothing.
+  // Short dips (a load step) do not trip; a reading of 0 V does (robot::batteryReadingV gives
+  // -1 for an ADC at 0, the open sense line); no reading (-1) decides nothing.
   HealthMonitor dips;
   for (int k = 0; k < 20; ++k) {
     rest(dips, 1.0f, 0.0f, 0.0f, 10.2f);
