@@ -24,4 +24,11 @@ drivers::SensorCalibration waterSensorCalibration(uint8_t index);
 /// from empty to full), so BelowRange is the low-battery signal.
 drivers::SensorCalibration batteryCalibration();
 
+/// The battery channel's reading for the controller's low-battery failsafe
+/// (ControlInputs::batteryReadingV), V: the filtered value when Ok; the latest sample when it
+/// is out of the valid range; -1 (no reading) before the first sample, with a bad calibration
+/// or with the ADC saturated (at 0 it is the sense line that is open: a pack at 0 V would not
+/// run the MCU; simavr's ADC reads 0 too).
+float batteryReadingV(const drivers::SensorChannel& battery);
+
 }  // namespace robot

@@ -11,7 +11,8 @@ namespace {
 
 constexpr float kSqrt3Over2 = 0.866025404f;
 constexpr float kMinTurnSpeedMps = 0.02f;
-constexpr uint8_t kBatterySlot = 0;  // AttitudeObserver::slotRun() with the least work
+constexpr float kQuietTurnRadPerS = 0.05f;  // below any turn's rate (TurnDiverged)
+constexpr uint8_t kBatterySlot = 0;         // AttitudeObserver::slotRun() with the least work
 
 bool active(MotionPhase phase) { return phase != MotionPhase::Idle; }
 
@@ -89,6 +90,39 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
     ++calibrationWaitSteps_;
     commanded = MotionPhase::Idle;
   }
+  // Failsafes (docs/control.md, "Failsafes"): the monitor's checks on this step's readings and
+  // the previous step's duties; a move does not start while a refusal lasts (the battery low,
+  // an implausible gyro, no usable IMU), and one under way stops on any of them, latched.
+  attitudeInvalidS_ = observer_.attitudeValid() ? 0.0f : attitudeInvalidS_ + periodS_;
+  ControlFault found = ControlFault::None;
+  const uint8_t slot = observer_.slotRun();
+  if (slot == HealthMonitor::kMotionSlot) {
+    HealthInputs health;
+    health.wheelRadPerS = in.wheelRadPerS;
+    health.correctedRadPerS = observer_.correctedWheelsRadPerS();
+    health.correctedMedianRadPerS = observer_.correctedMedianRadPerS();
+    health.dutyApplied = lastDuty_;
+    health.rampSpeedMps = rampSpeedMps_;
+    health.distanceM = observer_.distanceM();
+    health.active = active(phase_);
+    found = health_.checkMotion(health);
+  } else if (slot == HealthMonitor::kRestSlot) {
+    health_.checkRest(in.wheelRadPerS, observer_.phiRateRadPerS(), observer_.psiRateRadPerS(),
+                      in.batteryReadingV);
+  }
+  ControlFault refusal = health_.refusal();
+  if (refusal == ControlFault::None && lessF(config_.imuLossFaultS, attitudeInvalidS_)) {
+    refusal = ControlFault::ImuLost;
+  }
+  if (fault_ == ControlFault::None && active(phase_)) {
+    fault_ = found != ControlFault::None ? found : refusal;
+  }
+  ControlFault refused = ControlFault::None;
+  if (active(commanded) && fault_ == ControlFault::None && !active(phase_) &&
+      refusal != ControlFault::None) {
+    refused = refusal;
+    commanded = MotionPhase::Idle;
+  }
   if (commanded != commandPhase_ || commandIsNew_) {
     commandIsNew_ = false;
     commandPhase_ = commanded;
@@ -100,7 +134,6 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
       enter(commanded, in);
     }
   }
-  attitudeInvalidS_ = observer_.attitudeValid() ? 0.0f : attitudeInvalidS_ + periodS_;
 
   ControlOutputs out;
   out.fault = fault_;
@@ -108,9 +141,6 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
   out.stabiliserActive = false;
   out.observerHealth = observer_.health();
 
-  if (phase_ == MotionPhase::Turn && attitudeInvalidS_ > config_.imuLossFaultS) {
-    fault_ = ControlFault::ImuLost;
-  }
   if (fault_ == ControlFault::None && phase_ != MotionPhase::Idle) {
     stepActive(in, out);
   }
@@ -125,7 +155,7 @@ ControlOutputs MotionController::step(const ControlInputs& in, float dtS) {
     }
     out.armBridges = false;
     out.phase = MotionPhase::Idle;
-    out.fault = fault_;
+    out.fault = fault_ != ControlFault::None ? fault_ : refused;
     return out;
   }
   out.armBridges = true;
@@ -358,7 +388,8 @@ void MotionController::stepTurn(float wheelSetpointRadPerS[3]) {
   turnRateRadPerS_ +=
       clampF(plannedRate - turnRateRadPerS_, -turnRateSlewPerStep_, turnRateSlewPerStep_);
   const float gain = config_.turnRotationGainPerS;
-  const float rateCommand = turnRateRadPerS_ + gain * (planned - turnRotationRad_);
+  const float lag = planned - turnRotationRad_;
+  const float rateCommand = turnRateRadPerS_ + gain * lag;
   // The tilt t = (psi, phi) across the turn axis n, t - (t . n) n, is steered back to zero at
   // the same rate gain (the pipe does not turn that way): omega = n (rate + k t.n) - k t.
   const float psi = observer_.psiRad();
@@ -386,6 +417,15 @@ void MotionController::stepTurn(float wheelSetpointRadPerS[3]) {
   }
   if (turnSteps_ > turnTimeoutSteps_) {
     fault_ = ControlFault::TurnTimeout;
+  } else if (!absBelow(lag, config_.turnDivergenceRad) &&
+             absBelow(observer_.psiRateRadPerS(), kQuietTurnRadPerS) &&
+             absBelow(observer_.phiRateRadPerS(), kQuietTurnRadPerS)) {
+    // The plan more than the bound ahead while the gyro shows no rate at all (a turn in
+    // progress is at least v / R = 0.06 rad/s: 0.05 m/s in 1.5 D of 22 in): a frozen gyro, or
+    // one that answers with the same sample, whose turn the rotation feedback would drive into
+    // the wall (30 deg of tilt about a second later). A body that lags while it moves, as in
+    // the surge at a dry branch opening (the odometry runs ahead), goes on.
+    fault_ = ControlFault::TurnDiverged;
   }
 }
 
