@@ -21,8 +21,9 @@ pipenav_firmware_library(pipenav_apps_robot SOURCES robot/sensor_fit.cpp robot/m
                          robot/control/stabiliser.cpp robot/control/motion_controller.cpp
                          robot/control/health_monitor.cpp robot/motion_console.cpp
                          robot/mission_map.cpp robot/stop_estimator.cpp robot/navigator.cpp
-                         robot/sampler.cpp
-                         LIBRARIES pipenav_drivers pipenav_apps_common pipenav_link)
+                         robot/sampler.cpp robot/radio_adapters.cpp
+                         LIBRARIES pipenav_drivers pipenav_apps_common pipenav_link
+                                   pipenav_apps_session)
 
 if(PIPENAV_TARGET STREQUAL "robot")
   pipenav_avr_image(pipenav-robot SOURCES robot/main.cpp robot/app.cpp

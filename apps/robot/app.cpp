@@ -3,7 +3,10 @@
 #include "apps/robot/app.hpp"
 
 #include "apps/common/device_health.hpp"
+#include "apps/robot/mission_map.hpp"
 #include "apps/robot/motion_console.hpp"
+#include "apps/robot/radio_adapters.hpp"
+#include "apps/session/boot_counter.hpp"
 #include "boards/robot_mega2560/task_budgets.hpp"  // generated from its board.json
 #include "kernel/assert.hpp"
 #include "kernel/port.hpp"
@@ -20,6 +23,36 @@ constexpr uint16_t kMotorSlewPermillePerMs = 40;
 /// The IMU probe includes the chip's 100 ms reset; at boot the image waits this long at most
 /// for a verdict so that the banner can report it.
 constexpr uint16_t kImuBootVerdictMs = 250;
+constexpr uint16_t kNavigationPeriodTicks = 50;
+/// After the turn at a node (or the pass through its run) the robot tells it so this many
+/// times, this far apart: the beacons are not acknowledged (the robot is driving away).
+constexpr uint8_t kTurnedBeacons = 3;
+constexpr uint32_t kTurnedBeaconPeriodMs = 100;
+/// The robot is "still" for the navigator below this speed, in HoldStill with the LQR on.
+constexpr float kStillSpeedMps = 0.01f;
+
+using MapStore = MissionMapStore<board::Eeprom, kMissionMapAddress>;
+
+uint32_t nowMs() { return kernel::SchedulerCore::nowTicks(); }
+
+// The deployment key: 16 bytes and their CRC-16 (session::crc16Ccitt). Blank, damaged, all-zero
+// or all-0xFF: none, and every command is refused (docs/radio-session.md).
+template <typename Storage>
+bool loadDeploymentKey(Storage& storage, session::Key& key) {
+  uint8_t image[sizeof key.bytes + 2];
+  if (!storage.read(kDeploymentKeyAddress, image, sizeof image)) {
+    return false;
+  }
+  const uint16_t crc = static_cast<uint16_t>(image[16] | (image[17] << 8));
+  bool isZero = true;
+  bool isErased = true;
+  for (uint8_t i = 0; i < sizeof key.bytes; ++i) {
+    isZero = isZero && image[i] == 0x00;
+    isErased = isErased && image[i] == 0xFF;
+    key.bytes[i] = image[i];
+  }
+  return !isZero && !isErased && session::crc16Ccitt(image, sizeof key.bytes) == crc;
+}
 
 // The observer checks samples against the ranges the IMU is configured with.
 MotionControllerConfig controllerConfig() {
@@ -78,6 +111,7 @@ const kernel::TaskSpec App::kTasks[kTaskCount] = {
     {"heartbeat", &App::heartbeatTask, 500, 0, board::budget::kHeartbeatUs},
     {"console", &App::consoleTask, common::ConsoleService::kPeriodTicks, 1,
      board::budget::kConsoleUs},
+    {"navigation", &App::navigationTask, kNavigationPeriodTicks, 4, board::budget::kNavigationUs},
 };
 
 App::App()
@@ -98,8 +132,9 @@ App::App()
                     drivers::SensorChannel(waterSensorCalibration(3)),
                     drivers::SensorChannel(waterSensorCalibration(4))},
       battery_(batteryCalibration()),
+      session_(session::Key(), 0),
       scheduler_(kTasks, this),
-      consoleService_(&board::consoleWrite, scheduler_, {2, &App::formatDeviceLines},
+      consoleService_(&board::consoleWrite, scheduler_, {3, &App::formatDeviceLines},
                       &board::consoleRead, &App::onConsoleLine, &board::consoleInputLost) {}
 
 void App::run() {
@@ -122,8 +157,34 @@ void App::run() {
   controller_.setTurnGeometry(turnGeometry_.contactRadiusM(), turnGeometry_.turnRadiusM());
   consoleService_.sendBanner("robot", board::kName, kernel::port::resetFlags(),
                              kernel::lastAssertId(), &App::appendDeviceHealth);
+  loadConfiguration();
   scheduler_.start();
   scheduler_.run();
+}
+
+// The boot number (exactly-once and replay protection hang on it), the deployment key and the
+// mission map from EEPROM. A map a deployment wrote there starts the mission at boot; the
+// compiled-in one waits for `mission start` (a robot on the bench must not drive off).
+void App::loadConfiguration() {
+  uint16_t bootId = 0;
+  session::BootCounter<Storage> bootCounter(storage_, kBootCounterAddress);
+  const session::BootCounterStatus bootStatus = bootCounter.advance(bootId);
+  while (!board::Eeprom::isIdle()) {
+    board::Eeprom::poll();  // the new boot number must be kept before the first packet
+  }
+  session::Key key;
+  hasKey_ = loadDeploymentKey(storage_, key) && bootStatus != session::BootCounterStatus::Lost &&
+            bootStatus != session::BootCounterStatus::StorageError;
+  session_ = session::RobotSession(key, bootId);
+  MapStore store;
+  MissionMap map;
+  ImageError error = ImageError::None;
+  const MapSource source = store.load(map, error);
+  navigator_.setMap(map);
+  editMap_ = map;
+  if (source == MapSource::Eeprom) {
+    startMission();
+  }
 }
 
 // ---- Interrupts -------------------------------------------------------------------------------
@@ -143,8 +204,50 @@ void App::onImuInterrupt(void* self) {
 }
 
 // ---- Task bodies (inlined into their one caller, the task function below) --------------------
-// The packets are not used yet: the radio session comes with the navigator.
-__attribute__((always_inline)) inline void App::serviceRadio() { radio_.service(lastPacket_); }
+// Every 10 ms and at once on a packet: what the radio heard goes to the session (advertisements
+// and an accepted command are kept for the next navigation step), then what the session (or a
+// turned beacon) has to send goes out.
+__attribute__((always_inline)) inline void App::serviceRadio() {
+  while (radio_.service(lastPacket_)) {
+    takeRadioEvent(
+        session_.onPacket(lastPacket_.payload, lastPacket_.length, lastPacket_.rssiDbm, nowMs()),
+        lastPacket_.rssiDbm);
+  }
+  const uint32_t now = nowMs();
+  if (session_.poll(now, outgoing_)) {
+    transmit(outgoing_);
+  } else if (turnedBeaconsLeft_ != 0 && static_cast<int32_t>(now - nextBeaconMs_) >= 0 &&
+             session_.makeBeacon(session::RobotActivity::Turned, turnedRna_, 0, outgoing_)) {
+    --turnedBeaconsLeft_;
+    nextBeaconMs_ = now + kTurnedBeaconPeriodMs;
+    transmit(outgoing_);
+  }
+}
+
+void App::transmit(const session::Outgoing& out) {
+  if (radio_.radio().transmit(out.bytes, out.length) != drivers::Cc1200Error::None &&
+      transmitErrors_ != 0xFFFFU) {
+    ++transmitErrors_;  // the session retries what matters (data, Done)
+  }
+}
+
+void App::takeRadioEvent(session::SessionEvent event, int8_t rssiDbm) {
+  if (event == session::SessionEvent::Advertisement &&
+      advertCount_ < NavigatorInputs::kMaxAdverts) {
+    adverts_[advertCount_++] = {session_.advertisedRna(), rssiDbm};
+  } else if (event == session::SessionEvent::Command && exchangeRna_ != 0) {
+    const MissionMap& map = navigator_.map();
+    const int8_t index = map.indexOf(exchangeRna_);
+    RelayCommand command;
+    if (index >= 0 && relayCommandFrom(session_.command(), exchangeRna_,
+                                       map.nodes[static_cast<uint8_t>(index)].type, command)) {
+      pendingCommand_ = command;
+      isCommandPending_ = true;
+    } else if (navigatorRefused_ != 0xFFFFU) {
+      ++navigatorRefused_;
+    }
+  }
+}
 
 // Every 2 ms, and at once on data-ready: moves the IMU's bus state machine on (a burst read takes
 // ~0.5 ms on the wire, the task never waits for it) and converts a new sample.
@@ -192,7 +295,111 @@ __attribute__((always_inline)) inline void App::takeMotionCommand() {
     }
     return;
   }
+  stopMission();  // a command from the rig or the bench takes over from the navigator
   takeNewCommand();
+}
+
+void App::startMission() {
+  navigator_.start(controller_.observer().distanceM(), nowMs());
+  isNavigating_ = true;
+  lastNavState_ = NavState::Idle;
+}
+
+void App::stopMission() {
+  if (isNavigating_) {
+    navigator_.abort();
+    isNavigating_ = false;
+  }
+}
+
+// Every 50 ms while a mission runs: the navigator's step over what the controller, the radio
+// and the sampler did since the last one; its outputs go to the controller, the sampler and the
+// session.
+__attribute__((always_inline)) inline void App::navigate() {
+  if (!isNavigating_) {
+    advertCount_ = 0;
+    isCommandPending_ = false;
+    return;
+  }
+  if (isCommandPending_ && navigator_.state() != NavState::Upload &&
+      navigator_.state() != NavState::AwaitCommand) {
+    isCommandPending_ = false;  // a late answer for a node the navigator has left
+  }
+  const uint32_t now = nowMs();
+  NavigatorInputs in = {};
+  in.odometryM = controller_.observer().distanceM();
+  in.controllerPhase = controlOutputs_.phase;
+  const float speed = controller_.observer().speedMps();
+  in.isStill = controlOutputs_.phase == MotionPhase::HoldStill &&
+               controlOutputs_.stabiliserActive && speed < kStillSpeedMps &&
+               speed > -kStillSpeedMps;
+  in.turnComplete = controlOutputs_.turnComplete;
+  in.controllerFault = controlOutputs_.fault;
+  in.rangeValid = false;  // no rangefinder source on these boards yet
+  in.rangeM = 0.0f;
+  in.advertCount = advertCount_;
+  for (uint8_t i = 0; i < advertCount_; ++i) {
+    in.adverts[i] = adverts_[i];
+  }
+  advertCount_ = 0;
+  // The command can come before the navigator waits for it (the relay answers Done within a few
+  // milliseconds, the navigator looks every 50): it waits here until the navigator does.
+  in.commandReceived = isCommandPending_ && navigator_.state() == NavState::AwaitCommand;
+  in.command = pendingCommand_;
+  if (in.commandReceived) {
+    isCommandPending_ = false;
+  }
+  const uint16_t refused =
+      static_cast<uint16_t>(session_.commandCounters().refused() + navigatorRefused_);
+  in.commandRefused = refused != commandsRefusedSeen_;
+  commandsRefusedSeen_ = refused;
+  in.samplesReady = sampler_.isDone();
+  in.uploadFinished = exchangeRna_ != 0 && session_.state() != session::ExchangeState::SendingData;
+  in.recordsUndeliverable = session_.undeliveredInExchange();
+
+  const NavigatorOutputs out = navigator_.step(in, now);
+  if (out.commandIsNew) {
+    motionCommand_ = out.command;
+    if (out.command.phase == MotionPhase::Turn) {
+      turnGeometry_ = out.geometry;
+    }
+    takeNewCommand();
+  }
+  if (out.startSampling) {
+    const SamplerConfig& c = sampler_.config();
+    sampler_.start(pump_.start(c.pumpFrequencyHz, c.pumpAmplitudeVpp, c.pumpMs, now), out.rna, now);
+  }
+  if (out.sendRecords) {
+    ++samplesTaken_;
+    if (!session_.store(measurementFrom(sampler_.records(), Sampler::recordCount(), now)) &&
+        recordsStoreRefused_ != 0xFFFFU) {
+      ++recordsStoreRefused_;  // in the status line: never dropped silently
+    }
+    sampler_.reset();
+    exchangeRna_ = out.rna;
+    session_.beginExchange(out.rna, now);
+  }
+  // Done again when the navigator asks for it and no answer is on its way: the session's own
+  // retries were used up, or the command that came was refused.
+  if (out.sendDoneTransmission && !isCommandPending_ &&
+      session_.state() != session::ExchangeState::AwaitingCommand) {
+    exchangeRna_ = out.rna;
+    session_.beginExchange(out.rna, now);
+  }
+  if (out.beaconPosition &&
+      session_.makeBeacon(session::RobotActivity::Failed, out.lastRna,
+                          static_cast<uint16_t>(out.sinceLastNodeM * 100.0f), outgoing_)) {
+    transmit(outgoing_);
+  }
+  // Past the node (turned, or through its run): the exchange is over and the node is told.
+  if (out.state == NavState::Depart && lastNavState_ != NavState::Depart && exchangeRna_ != 0) {
+    session_.finishExchange();
+    turnedRna_ = exchangeRna_;
+    turnedBeaconsLeft_ = kTurnedBeacons;
+    nextBeaconMs_ = now;
+    exchangeRna_ = 0;
+  }
+  lastNavState_ = out.state;
 }
 
 // Every 5 ms: encoders and the newest IMU sample in, one control step (observer, LQR, three
@@ -244,6 +451,7 @@ __attribute__((always_inline)) inline void App::sampleSensors() {
   battery_.update(board::Adc::result(board::kBatteryAdcIndex), board::Adc::kFullScale, kElapsedS);
   board::Adc::startSweep();  // ready, 10 ms from now, for the next run
   pump_.update(kernel::SchedulerCore::nowTicks());
+  sampler_.step(waterSensors_, kernel::SchedulerCore::nowTicks());
 }
 
 // ---- Task functions (kernel::TaskFunction) ---------------------------------------------------
@@ -252,7 +460,11 @@ void App::imuTask(void* self) { app(self).serviceImu(); }
 void App::controlTask(void* self) { app(self).control(); }
 void App::sensorsTask(void* self) { app(self).sampleSensors(); }
 void App::heartbeatTask(void*) { board::StatusLed::toggle(); }
-void App::consoleTask(void* self) { app(self).consoleService_.run(); }
+void App::consoleTask(void* self) {
+  board::Eeprom::poll();  // a `map save` in progress: one byte per run
+  app(self).consoleService_.run();
+}
+void App::navigationTask(void* self) { app(self).navigate(); }
 
 // ---- Status lines ----------------------------------------------------------------------------
 void App::appendDeviceHealth(void* self, common::TextBuffer& out) {
@@ -286,6 +498,22 @@ void App::formatDeviceLines(void* self, common::TextBuffer& out, uint8_t index) 
         .append(a.pump_.sequencer().isRunning() ? PN_FLASH_STRING("running")
                                                 : PN_FLASH_STRING("idle"));
     appendSensor(out, PN_FLASH_STRING("battery_v"), a.battery_, 2);
+  } else if (index == 2) {
+    const NavigatorCounters& n = a.navigator_.counters();
+    const session::SessionCounters& c = a.session_.counters();
+    out.append(PN_FLASH_STRING("mission"));
+    out.append(PN_FLASH_STRING(" nav=")).append(navStateName(a.navigator_.state()));
+    out.appendField(PN_FLASH_STRING("visited"), n.nodesVisited);
+    out.appendField(PN_FLASH_STRING("skipped"), n.nodesSkipped);
+    out.appendField(PN_FLASH_STRING("turns"), n.turnsCompleted);
+    out.appendField(PN_FLASH_STRING("delivered"), c.delivered);
+    out.appendField(PN_FLASH_STRING("held"), a.session_.heldRecords());
+    out.appendField(PN_FLASH_STRING("store_refused"), a.recordsStoreRefused_);
+    out.appendField(PN_FLASH_STRING("commands_refused"), a.missionStatus().commandsRefused);
+    out.appendField(PN_FLASH_STRING("boot"), a.session_.bootId());
+    out.append(PN_FLASH_STRING(" key="))
+        .append(a.hasKey_ ? PN_FLASH_STRING("set") : PN_FLASH_STRING("none"));
+    out.appendField(PN_FLASH_STRING("tx_errors"), a.transmitErrors_);
   } else {
     out.append(PN_FLASH_STRING("water"));
     for (uint8_t i = 0; i < kWaterSensorCount; ++i) {
@@ -297,11 +525,60 @@ void App::formatDeviceLines(void* self, common::TextBuffer& out, uint8_t index) 
 // ---- Console commands ------------------------------------------------------------------------
 // A command line from the console (the bench's command source on the Mega board): a motion
 // command replaces the one in force, as a rig frame does; the last one from either stays.
+//   mission start | stop     the navigator takes over (from the map in force) / gives back
+//   map ...                  the mission map (apps/robot/mission_map.hpp runMapCommand)
+//   motion ...               a motion command (apps/robot/motion_console.hpp); ends a mission
 void App::onConsoleLine(void* self, char* line, common::TextBuffer& reply) {
   App& a = app(self);
+  if (line[0] == 'm' && line[1] == 'i' && line[2] == 's') {  // mission ...
+    const char* word = line + 7;
+    if (line[7 - 1] == ' ' && word[0] == 's' && word[1] == 't' && word[2] == 'a') {
+      a.startMission();
+      reply.append(PN_FLASH_STRING("ok mission started"));
+    } else if (line[7 - 1] == ' ' && word[0] == 's' && word[1] == 't' && word[2] == 'o') {
+      a.stopMission();
+      a.motionCommand_ = {MotionPhase::Idle, 0.0f, 0.0f, 0.0f};
+      a.takeNewCommand();
+      reply.append(PN_FLASH_STRING("ok mission stopped"));
+    } else {
+      reply.append(PN_FLASH_STRING("error: mission start | mission stop"));
+    }
+    return;
+  }
+  if (line[0] == 'm' && line[1] == 'a' && line[2] == 'p' && (line[3] == ' ' || line[3] == '\0')) {
+    const MapAction action = runMapCommand(line, a.editMap_, reply);
+    if (action == MapAction::Apply || action == MapAction::Save) {
+      a.navigator_.setMap(a.editMap_);
+    }
+    if (action == MapAction::Save) {
+      MapStore store;
+      if (!store.save(a.editMap_)) {
+        reply.clear();
+        reply.append(PN_FLASH_STRING("error: map in force, not saved: the EEPROM is busy"));
+      }
+    }
+    return;
+  }
   if (runConsoleCommand(line, a.motionCommand_, a.turnGeometry_, reply)) {
+    a.stopMission();
     a.takeNewCommand();
   }
+}
+
+MissionStatus App::missionStatus() const {
+  MissionStatus s;
+  s.isNavigating = isNavigating_;
+  s.state = navigator_.state();
+  s.navigator = navigator_.counters();
+  s.session = session_.counters();
+  s.commandsRefused =
+      static_cast<uint16_t>(session_.commandCounters().refused() + navigatorRefused_ +
+                            navigator_.counters().commandsRefused);
+  s.recordsStoreRefused = recordsStoreRefused_;
+  s.samplesTaken = samplesTaken_;
+  s.bootId = session_.bootId();
+  s.hasKey = hasKey_;
+  return s;
 }
 
 }  // namespace robot

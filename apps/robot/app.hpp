@@ -1,15 +1,20 @@
 // apps/robot/app.hpp — the robot firmware as one object over its board: devices, task table,
-// control state and console. An image makes one (apps/robot/main.cpp); the SIL makes one on a
-// native board instance of its own. Compiled per board (it includes that board's board.hpp).
+// control state, the mission (navigator, sampler, radio session with the relay nodes) and the
+// console. An image makes one (apps/robot/main.cpp); the SIL runs one on the process's native
+// board. Compiled per board (it includes that board's board.hpp).
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <stdint.h>
 
 #include "apps/common/console_service.hpp"
+#include "apps/common/eeprom_storage.hpp"
 #include "apps/robot/control/motion_controller.hpp"
 #include "apps/robot/motion_command_frame.hpp"
+#include "apps/robot/navigator.hpp"
+#include "apps/robot/sampler.hpp"
 #include "apps/robot/sensor_fit.hpp"
+#include "apps/session/robot_session.hpp"
 #include "board.hpp"
 #include "drivers/analog/sensor_channel.hpp"
 #include "drivers/cc1200/radio_port.hpp"
@@ -17,6 +22,24 @@
 #include "kernel/scheduler.hpp"
 
 namespace robot {
+
+/// Where the robot keeps its configuration in EEPROM (docs/navigator.md, docs/radio-session.md).
+constexpr uint16_t kMissionMapAddress = 0x0000;  // up to kMapImageMaxBytes (230)
+constexpr uint16_t kBootCounterAddress = 0x0400;
+constexpr uint16_t kDeploymentKeyAddress = 0x0420;  // 16 bytes of key, CRC-16 (2)
+
+/// The mission as the SIL's report reads it (host builds; the status line carries the same).
+struct MissionStatus {
+  bool isNavigating;
+  NavState state;
+  NavigatorCounters navigator;
+  session::SessionCounters session;
+  uint16_t commandsRefused;  ///< by the session (forged, altered, replayed) and the navigator
+  uint16_t recordsStoreRefused;
+  uint16_t samplesTaken;  ///< measurements made (one per stop sampled)
+  uint16_t bootId;
+  bool hasKey;
+};
 
 class App {
  public:
@@ -30,6 +53,8 @@ class App {
   static void onRadioInterrupt(void* self);
   static void onImuInterrupt(void* self);
 
+  MissionStatus missionStatus() const;
+
  private:
   enum TaskIndex : uint8_t {
     kRadioTask,
@@ -38,6 +63,7 @@ class App {
     kSensorsTask,
     kHeartbeatTask,
     kConsoleTask,
+    kNavigationTask,
     kTaskCount
   };
   static const kernel::TaskSpec kTasks[kTaskCount];
@@ -49,6 +75,7 @@ class App {
   static void sensorsTask(void* self);
   static void heartbeatTask(void* self);
   static void consoleTask(void* self);
+  static void navigationTask(void* self);
 
   void serviceRadio();
   void serviceImu();
@@ -56,6 +83,12 @@ class App {
   void sampleSensors();
   void takeMotionCommand();
   void takeNewCommand();
+  void navigate();
+  void startMission();
+  void stopMission();
+  void takeRadioEvent(session::SessionEvent event, int8_t rssiDbm);
+  void transmit(const session::Outgoing& out);
+  void loadConfiguration();
   drivers::DeviceStatus imuStatus() const;
 
   // Console callbacks (`self` is the App).
@@ -84,6 +117,32 @@ class App {
 
   drivers::SensorChannel waterSensors_[kWaterSensorCount];
   drivers::SensorChannel battery_;
+
+  // ---- The mission -------------------------------------------------------------------------
+  using Storage = common::EepromStorage<board::Eeprom>;
+  Storage storage_;
+  session::RobotSession session_;
+  Navigator navigator_;
+  Sampler sampler_;
+  MissionMap editMap_;  // the console's `map` edits until apply/save
+  session::Outgoing outgoing_;
+  // What the radio task gathered for the next navigation step.
+  AdvertHeard adverts_[NavigatorInputs::kMaxAdverts];
+  uint8_t advertCount_ = 0;
+  bool isCommandPending_ = false;
+  RelayCommand pendingCommand_;
+  uint16_t commandsRefusedSeen_ = 0;
+  uint16_t navigatorRefused_ = 0;  // commands the adapter could not map (counted as refused)
+  uint16_t recordsStoreRefused_ = 0;
+  uint16_t samplesTaken_ = 0;
+  uint16_t transmitErrors_ = 0;
+  uint16_t exchangeRna_ = 0;  // the node an upload was started with (0: none)
+  uint8_t turnedBeaconsLeft_ = 0;
+  uint16_t turnedRna_ = 0;
+  uint32_t nextBeaconMs_ = 0;
+  NavState lastNavState_ = NavState::Idle;
+  bool isNavigating_ = false;
+  bool hasKey_ = false;
 
   kernel::Scheduler<kTaskCount> scheduler_;
   common::ConsoleService consoleService_;

@@ -16,9 +16,17 @@ target_link_libraries(pipenav_sil_core PRIVATE pipenav_warnings)
 target_link_libraries(pipenav_sil_core PUBLIC pipenav_world pipenav_link pipenav_board_native
                       pipenav_apps_common pipenav_apps_relay)
 
+# A scenario's mission map for the robot, and the kinematic mission around the real navigator
+# (the navigator tests and pipenav-stop-bench: docs/navigator.md).
+add_library(pipenav_mission_sim STATIC mission_sim.cpp)
+target_compile_features(pipenav_mission_sim PUBLIC cxx_std_17)
+target_include_directories(pipenav_mission_sim PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(pipenav_mission_sim PUBLIC pipenav_apps_robot pipenav_world
+                      PRIVATE pipenav_warnings)
+
 add_executable(pipenav-sil sil_main.cpp ${CMAKE_SOURCE_DIR}/apps/robot/app.cpp)
 target_compile_features(pipenav-sil PRIVATE cxx_std_17)
 target_link_libraries(pipenav-sil PRIVATE pipenav_warnings)
 set_source_files_properties(${CMAKE_SOURCE_DIR}/apps/robot/app.cpp PROPERTIES
   COMPILE_OPTIONS "${firmware_options}")
-target_link_libraries(pipenav-sil PRIVATE pipenav_sil_core pipenav_apps_robot)
+target_link_libraries(pipenav-sil PRIVATE pipenav_sil_core pipenav_apps_robot pipenav_mission_sim)

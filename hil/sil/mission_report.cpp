@@ -4,9 +4,13 @@
 #include "hil/sil/mission_report.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <limits>
+#include <map>
+#include <set>
 #include <sstream>
+#include <utility>
 
 #include "hil/sil/report.hpp"
 
@@ -125,6 +129,48 @@ std::string missionJson(const std::vector<StopResult>& stops, const sim::GroundT
     << "], \"turns_completed\": " << turnsCompleted
     << ", \"battery_used_ah\": " << truth.chargeUsedMah / 1000.0 << '}';
   return j.str();
+}
+
+Deliveries countDeliveries(const std::vector<std::vector<std::string>>& uplinkPerNode) {
+  Deliveries d;
+  std::set<std::pair<long, long>> seen;
+  for (const std::vector<std::string>& lines : uplinkPerNode) {
+    for (const std::string& line : lines) {
+      if (line.rfind("PNU1 ", 0) != 0) {
+        ++d.malformed;
+        continue;
+      }
+      std::map<std::string, std::string> fields;
+      std::istringstream words(line.substr(5));
+      std::string word;
+      while (words >> word) {
+        const std::size_t eq = word.find('=');
+        if (eq != std::string::npos) {
+          fields[word.substr(0, eq)] = word.substr(eq + 1);
+        }
+      }
+      if (fields["ev"] != "data") {
+        continue;
+      }
+      char* bootEnd = nullptr;
+      char* seqEnd = nullptr;
+      const std::string& boot = fields["boot"];
+      const std::string& seq = fields["seq"];
+      const long bootId = std::strtol(boot.c_str(), &bootEnd, 10);
+      const long sequence = std::strtol(seq.c_str(), &seqEnd, 10);
+      if (boot.empty() || seq.empty() || *bootEnd != '\0' || *seqEnd != '\0') {
+        ++d.malformed;
+        continue;
+      }
+      const std::pair<long, long> key(bootId, sequence);
+      if (seen.insert(key).second) {
+        ++d.delivered;
+      } else {
+        ++d.duplicates;
+      }
+    }
+  }
+  return d;
 }
 
 }  // namespace hil::sil

@@ -46,4 +46,14 @@ std::vector<StopResult> matchStops(const std::vector<PlannedStop>& planned,
 /// succeeded), battery_used_ah.
 std::string missionJson(const std::vector<StopResult>& stops, const sim::GroundTruth& truth);
 
+/// The measurements the relay nodes' uplinks report (`ev=data` lines, docs/relay.md): each
+/// (boot, seq) counted once as delivered; the same pair uplinked again (by another node, or the
+/// same node after a restart) counted as a duplicate.
+struct Deliveries {
+  std::size_t delivered = 0;
+  std::size_t duplicates = 0;
+  std::size_t malformed = 0;  ///< uplink lines that did not parse (a version the SIL can't read)
+};
+Deliveries countDeliveries(const std::vector<std::vector<std::string>>& uplinkPerNode);
+
 }  // namespace hil::sil

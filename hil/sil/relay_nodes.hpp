@@ -53,8 +53,11 @@ class RelayNodes {
 
   std::size_t size() const;
   RelayNodeCounters counters(std::size_t node) const;
-  /// The node's console lines so far (banner, status reports, uplink), oldest first.
+  /// The node's latest console lines other than its uplink (banner, status reports), oldest
+  /// first, at most 64.
   const std::vector<std::string>& consoleLines(std::size_t node) const;
+  /// Every uplink line the node wrote ("PNU1 ...", docs/relay.md), oldest first.
+  const std::vector<std::string>& uplinkLines(std::size_t node) const;
   /// Nodes whose firmware stopped (returned from its main loop, or its watchdog expired).
   std::vector<uint16_t> failedNodes() const;
 

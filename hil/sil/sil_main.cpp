@@ -25,10 +25,12 @@
 #include <vector>
 
 #include "apps/robot/app.hpp"
+#include "apps/session/boot_counter.hpp"
 #include "board.hpp"  // boards/native
 #include "hil/sil/control_metrics.hpp"
 #include "hil/sil/mission_log.hpp"
 #include "hil/sil/mission_report.hpp"
+#include "hil/sil/mission_sim.hpp"
 #include "hil/sil/relay_nodes.hpp"
 #include "hil/sil/report.hpp"
 #include "hil/sil/world_link.hpp"
@@ -46,6 +48,9 @@ namespace protocol = hil::protocol;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kDefaultSeconds = 10.0;
+/// A mission (a scenario without `control`) runs until the navigator is done or failed, at most
+/// this long: the long mission's 3 h with margin.
+constexpr double kDefaultMissionSeconds = 5.0 * 3600.0;
 /// --seconds range: one firmware tick to a simulated day (the limit is counted in ms).
 constexpr double kMinSeconds = 0.001;
 constexpr double kMaxSeconds = 86400.0;
@@ -142,6 +147,10 @@ struct Run {
   hil::sil::WorldLink* link = nullptr;
   hil::sil::RelayNodes* relays = nullptr;
   hil::sil::MissionLog* log = nullptr;
+  robot::App* robot = nullptr;
+  bool isMission = false;
+  std::vector<std::size_t> uplinkLogged;  // per relay node: uplink lines already in the log
+  robot::NavState loggedNavState = robot::NavState::Idle;
   std::optional<hil::sil::ControlMetrics> metrics;
   const sim::ControlSpec* control = nullptr;
   uint32_t stepsPerTick = 1;
@@ -203,6 +212,31 @@ void writeCsvRow(uint32_t timeMs) {
   run.csv << '\n';
 }
 
+// The mission log's firmware lines: each relay node's new uplink lines, and the robot's
+// navigator state when it changes.
+void logFirmware(uint32_t nowMs) {
+  run.uplinkLogged.resize(run.relays->size(), 0);
+  for (std::size_t i = 0; i < run.relays->size(); ++i) {
+    const std::vector<std::string>& lines = run.relays->uplinkLines(i);
+    for (; run.uplinkLogged[i] < lines.size(); ++run.uplinkLogged[i]) {
+      run.log->note(nowMs / 1000.0, "relay " + std::to_string(run.relays->counters(i).rna),
+                    lines[run.uplinkLogged[i]]);
+    }
+  }
+  if (run.robot != nullptr && nowMs % 10 == 0) {
+    const robot::MissionStatus status = run.robot->missionStatus();
+    if (status.isNavigating && status.state != run.loggedNavState) {
+      run.loggedNavState = status.state;
+      // On the host a flash string is an ordinary one (kernel/progmem.hpp).
+      const std::string name = robot::navStateName(status.state).address;
+      run.log->note(nowMs / 1000.0, "robot",
+                    "navigator " + name + ", nodes visited " +
+                        std::to_string(status.navigator.nodesVisited) + ", turns " +
+                        std::to_string(status.navigator.turnsCompleted));
+    }
+  }
+}
+
 // The native board calls this at every millisecond boundary of virtual time, before its own
 // device work and before the tick interrupt. Virtual time only reaches the boundary when the
 // firmware has finished the previous tick's work (its idle handler moves the clock) or is
@@ -223,6 +257,7 @@ void lockStep(void*) {
     run.world->step();
   }
   run.relays->step(nextMs);
+  logFirmware(nextMs);
   ++run.ticks;
   if (run.csv.is_open() && nextMs % kCsvPeriodMs == 0) {
     writeCsvRow(nextMs);
@@ -239,6 +274,13 @@ void lockStep(void*) {
     run.stopReason = "robot jammed";
   } else if (truth.atRouteEnd) {
     run.stopReason = "route end";
+  } else if (run.isMission && run.robot != nullptr && nextMs % 50 == 0) {
+    const robot::NavState state = run.robot->missionStatus().state;
+    if (state == robot::NavState::Done) {
+      run.stopReason = "mission done";
+    } else if (state == robot::NavState::Failed) {
+      run.stopReason = "mission failed";
+    }
   }
   if (!run.stopReason.empty()) {
     kernel::port::host::requestStop();
@@ -253,6 +295,30 @@ void lockStep(void*) {
   }
 }
 
+// Writes the robot's mission map (from the scenario's network and route) and the deployment key
+// into the robot board's EEPROM, as `map save` and the key tool would on the bench.
+void configureRobot(const sim::Scenario& scenario) {
+  robot::MissionMapStore<board::Eeprom, robot::kMissionMapAddress> store;
+  if (!store.save(robot::test::missionMapFromScenario(scenario))) {
+    std::cerr << "pipenav-sil: the scenario's mission map does not fit the robot's map\n";
+    std::exit(2);
+  }
+  while (!board::Eeprom::isIdle()) {
+    board::Eeprom::poll();
+  }
+  uint8_t image[sizeof hil::sil::kSilDeploymentKey.bytes + 2];
+  for (std::size_t i = 0; i < sizeof hil::sil::kSilDeploymentKey.bytes; ++i) {
+    image[i] = hil::sil::kSilDeploymentKey.bytes[i];
+  }
+  const uint16_t crc = session::crc16Ccitt(image, 16);
+  image[16] = static_cast<uint8_t>(crc & 0xFF);
+  image[17] = static_cast<uint8_t>(crc >> 8);
+  board::Eeprom::update(robot::kDeploymentKeyAddress, image, sizeof image);
+  while (!board::Eeprom::isIdle()) {
+    board::Eeprom::poll();
+  }
+}
+
 using hil::sil::jsonNumber;
 using hil::sil::jsonString;
 
@@ -262,8 +328,59 @@ kernel::KernelStats firmwareStats() {
   return core != nullptr ? core->kernelStats() : kernel::KernelStats{};
 }
 
+// The mission's figures (the report keys): from the world's stops and turns, the robot's
+// navigator and session, and the relay nodes' uplinks.
+struct MissionFigures {
+  std::vector<hil::sil::StopResult> stops;
+  robot::MissionStatus robot = {};
+  hil::sil::Deliveries deliveries;
+  std::size_t turnsCompleted = 0;
+};
+
+MissionFigures missionFigures(const sim::GroundTruth& truth) {
+  MissionFigures m;
+  m.stops = hil::sil::matchStops(hil::sil::plannedStops(run.world->network()), truth.stops);
+  m.robot = run.robot->missionStatus();
+  std::vector<std::vector<std::string>> uplinks;
+  for (std::size_t i = 0; i < run.relays->size(); ++i) {
+    uplinks.push_back(run.relays->uplinkLines(i));
+  }
+  m.deliveries = hil::sil::countDeliveries(uplinks);
+  for (const sim::TurnRecord& turn : truth.turns) {
+    m.turnsCompleted += turn.outcome == sim::TurnOutcome::Succeeded ? 1 : 0;
+  }
+  return m;
+}
+
+// A mission passes only when the robot did what it was sent to do: every planned node stopped
+// at and visited, every sample delivered once, the navigator done.
+void missionFailures(const MissionFigures& m, std::vector<std::string>& failures) {
+  if (m.robot.state != robot::NavState::Done) {
+    failures.push_back(std::string("the mission did not end: navigator state ") +
+                       std::to_string(static_cast<int>(m.robot.state)) + " (docs/navigator.md)");
+  }
+  if (m.robot.navigator.nodesVisited < m.stops.size()) {
+    failures.push_back("visited " + std::to_string(m.robot.navigator.nodesVisited) + " of " +
+                       std::to_string(m.stops.size()) + " relay nodes");
+  }
+  for (const hil::sil::StopResult& s : m.stops) {
+    if (!s.errorM) {
+      failures.push_back("no stop for relay node " + std::to_string(s.planned.rna) + " at " +
+                         s.planned.fittingId);
+    }
+  }
+  if (m.deliveries.delivered != m.robot.samplesTaken) {
+    failures.push_back(std::to_string(m.deliveries.delivered) + " of " +
+                       std::to_string(m.robot.samplesTaken) + " samples delivered");
+  }
+  if (m.deliveries.duplicates != 0) {
+    failures.push_back(std::to_string(m.deliveries.duplicates) + " samples delivered twice");
+  }
+}
+
 std::string report(const Options& options, const sim::Scenario& scenario, uint64_t seed,
-                   double wallS, const std::vector<std::string>& failures) {
+                   double wallS, const std::vector<std::string>& failures,
+                   const MissionFigures& mission) {
   const sim::GroundTruth truth = run.world->groundTruth();
   const hil::sil::WorldLinkCounters& link = run.link->counters();
   const board::link::LinkCounters firmwareLink = board::link::counters();
@@ -285,6 +402,27 @@ std::string report(const Options& options, const sim::Scenario& scenario, uint64
   j << "  \"sim_time_s\": " << simS << ",\n";
   j << "  \"wall_time_s\": " << wallS << ",\n";
   j << "  \"realtime_factor\": " << (wallS > 0.0 ? simS / wallS : 0.0) << ",\n";
+  j << "  \"relay_nodes_planned\": " << mission.stops.size() << ",\n";
+  j << "  \"relay_nodes_visited\": " << static_cast<int>(mission.robot.navigator.nodesVisited)
+    << ",\n";
+  j << "  \"samples_taken\": " << mission.robot.samplesTaken << ",\n";
+  j << "  \"samples_delivered\": " << mission.deliveries.delivered << ",\n";
+  j << "  \"duplicates_delivered\": " << mission.deliveries.duplicates << ",\n";
+  j << "  \"stop_error_m\": [";
+  bool isFirstStop = true;
+  for (const hil::sil::StopResult& s : mission.stops) {
+    if (s.errorM) {
+      j << (isFirstStop ? "" : ", ") << std::abs(*s.errorM);
+      isFirstStop = false;
+    }
+  }
+  j << "],\n";
+  j << "  \"turns_completed\": " << mission.turnsCompleted << ",\n";
+  j << "  \"commands_refused\": " << mission.robot.commandsRefused << ",\n";
+  j << "  \"battery_used_ah\": " << truth.chargeUsedMah / 1000.0 << ",\n";
+  j << "  \"tick_overruns\": " << kernelStats.tickOverruns << ",\n";
+  j << "  \"navigator_state\": " << static_cast<int>(mission.robot.state) << ",\n";
+  j << "  \"uplink_lines_malformed\": " << mission.deliveries.malformed << ",\n";
   j << "  \"ground_truth\": " << hil::sil::groundTruthJson(truth) << ",\n";
   j << "  \"link\": {\n";
   j << "    \"frames_to_firmware\": " << link.framesToFirmware << ",\n";
@@ -307,10 +445,7 @@ std::string report(const Options& options, const sim::Scenario& scenario, uint64
     << hil::sil::controlJson(run.control, sentMs, run.metrics ? &*run.metrics : nullptr, truth)
     << ",\n";
   j << "  \"relay_nodes\": " << hil::sil::relayNodesJson(*run.relays) << ",\n";
-  j << "  \"mission\": "
-    << hil::sil::missionJson(
-           hil::sil::matchStops(hil::sil::plannedStops(run.world->network()), truth.stops), truth)
-    << ",\n";
+  j << "  \"mission\": " << hil::sil::missionJson(mission.stops, truth) << ",\n";
   j << "  \"firmware\": {\n";
   j << "    \"ticks\": " << kernelStats.ticks << ",\n";
   j << "    \"tick_overruns\": " << kernelStats.tickOverruns << ",\n";
@@ -357,7 +492,9 @@ int main(int argc, char** argv) {
       std::max<uint32_t>(1, static_cast<uint32_t>(std::lround(0.001 / world.stepS())));
   const std::optional<double> scenarioSeconds =
       scenario.control ? scenario.control->durationS : std::nullopt;
-  const double seconds = options.seconds.value_or(scenarioSeconds.value_or(kDefaultSeconds));
+  run.isMission = !scenario.control;
+  const double seconds = options.seconds.value_or(
+      scenarioSeconds.value_or(run.isMission ? kDefaultMissionSeconds : kDefaultSeconds));
   run.limitMs = static_cast<uint32_t>(std::lround(seconds * 1000.0));
   if (scenario.control) {
     run.control = &*scenario.control;
@@ -390,11 +527,17 @@ int main(int argc, char** argv) {
   for (const protocol::Frame& frame : run.frames) {
     board::link::deliver(frame, 0);
   }
+  // A mission: the robot is configured as for a deployment before it boots (its map from the
+  // scenario's network and the deployment key in its EEPROM), so it starts the mission itself.
+  if (run.isMission) {
+    configureRobot(scenario);
+  }
   // The robot on the process's own board (the relay nodes have theirs): no time limit of its
   // own, the lock-step loop stops it.
   board::setRigClock(&lockStep, nullptr);
   kernel::port::host::setStopAtCycles(0);
   static robot::App robotFirmware;  // as on the target: one static object
+  run.robot = &robotFirmware;
   const Clock::time_point wallStart = Clock::now();
   robotFirmware.run();
   const double wallS = std::chrono::duration<double>(Clock::now() - wallStart).count();
@@ -429,7 +572,11 @@ int main(int argc, char** argv) {
   for (const std::string& failure : hil::sil::fittingFailures(truth)) {
     failures.push_back(failure);
   }
-  const std::string json = report(options, scenario, seed, wallS, failures);
+  const MissionFigures mission = missionFigures(truth);
+  if (run.isMission) {
+    missionFailures(mission, failures);
+  }
+  const std::string json = report(options, scenario, seed, wallS, failures, mission);
   if (!options.jsonPath.empty()) {
     std::ofstream file(options.jsonPath);
     file << json;

@@ -14,12 +14,7 @@ pipenav_add_gtest(apps_robot_console_test SOURCES motion_console_test.cpp
   LIBRARIES pipenav_apps_robot pipenav_apps_common)
 
 # The navigator: mission map, stop estimator, state machine, sampler, and the kinematic mission
-# over the scenarios' networks (mission_sim.*), which pipenav-stop-bench also runs.
-add_library(pipenav_mission_sim STATIC mission_sim.cpp)
-target_compile_features(pipenav_mission_sim PUBLIC cxx_std_17)
-target_include_directories(pipenav_mission_sim PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(pipenav_mission_sim PUBLIC pipenav_apps_robot pipenav_world
-                      PRIVATE pipenav_warnings)
+# over the scenarios' networks (hil/sil/mission_sim.*), which pipenav-stop-bench also runs.
 
 pipenav_add_gtest(apps_robot_navigator_test
   SOURCES mission_map_test.cpp stop_estimator_test.cpp navigator_test.cpp sampler_test.cpp

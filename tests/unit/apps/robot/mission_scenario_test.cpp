@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-#include "tests/unit/apps/robot/mission_sim.hpp"
+#include "hil/sil/mission_sim.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/unit/apps/robot/mission_sim.hpp"
+#include "hil/sil/mission_sim.hpp"
 
 namespace {
 

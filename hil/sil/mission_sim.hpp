@@ -1,4 +1,4 @@
-// tests/unit/apps/robot/mission_sim.hpp — a kinematic mission around the real navigator: the
+// hil/sil/mission_sim.hpp — a kinematic mission around the real navigator: the
 // scenario's pipe network and relay nodes (hil/sim), the radio model's RSS and packet error
 // rate with RSSI noise, odometry with a per-run scale error and slip noise, the rangefinder's
 // noise; used by the navigator tests and by pipenav-stop-bench (docs/navigator.md).

@@ -1,6 +1,6 @@
-// tests/unit/apps/robot/mission_sim.cpp — the kinematic mission (see mission_sim.hpp).
+// hil/sil/mission_sim.cpp — the kinematic mission (see mission_sim.hpp).
 // SPDX-License-Identifier: Apache-2.0
-#include "tests/unit/apps/robot/mission_sim.hpp"
+#include "hil/sil/mission_sim.hpp"
 
 #include <algorithm>
 #include <cmath>
