@@ -1,0 +1,53 @@
+"""The mission end to end in the SIL (issue 11): the robot firmware's navigator, sampler and radio
+session against one relay firmware per relay node in the world. What works today is asserted on
+the first node of mission-network.yaml over several seeds: the stop at its inlet, the sample
+delivered exactly once, the authenticated command taken, the turn through the bend, the node out
+of service. The whole mission's verdict is checked to name what it misses."""
+# SPDX-License-Identifier: Apache-2.0
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+SIL = ROOT / "build" / "host" / "hil" / "sil" / "pipenav-sil"
+MISSION = ROOT / "hil" / "scenarios" / "mission-network.yaml"
+
+
+def run_mission(tmp_path: Path, seed: int, seconds: float) -> tuple[int, dict, list[str]]:
+    report = tmp_path / f"mission-{seed}.json"
+    log = tmp_path / f"mission-{seed}.log"
+    done = subprocess.run([str(SIL), str(MISSION), "--seed", str(seed), "--seconds", str(seconds),
+                           "--json", str(report), "--log", str(log), "--console", "/dev/null"],
+                          capture_output=True, text=True, timeout=300)
+    return done.returncode, json.loads(report.read_text()), log.read_text().splitlines()
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3, 4, 5])
+def test_the_first_node_is_served_end_to_end(tmp_path, seed):
+    # 95 s: drive to the 45-degree bend (about 6 m), sample for a minute, upload, turn.
+    _, report, log = run_mission(tmp_path, seed, 95)
+    first = report["mission"]["stops"][0]
+    assert first["rna"] == 1 and first["configuration"] == "bend45"
+    assert first["error_m"] is not None and abs(first["error_m"]) <= 0.03, first
+    assert report["samples_taken"] >= 1
+    assert report["samples_delivered"] == report["samples_taken"], "each sample delivered"
+    assert report["duplicates_delivered"] == 0
+    assert report["commands_refused"] == 0
+    assert any("relay 1: PNU1" in line and "ev=data" in line for line in log), log
+    assert any("relay 1: PNU1" in line and "ev=done" in line for line in log), log
+    turns = [t for t in report["ground_truth"]["turns"] if t["fitting"] == "bend45"]
+    assert turns and turns[-1]["outcome"] == "succeeded", turns
+    assert any("relay 1: PNU1" in line and "ev=out_of_service reason=turned" in line
+               for line in log), "the node leaves service once the robot has turned"
+
+
+def test_an_unfinished_mission_fails_and_says_why(tmp_path):
+    code, report, _ = run_mission(tmp_path, 1, 30)
+    assert code == 1 and report["result"] == "fail"
+    assert any("the mission did not end" in f for f in report["failures"]), report["failures"]
+    assert any(f.startswith("visited 0 of 7") or f.startswith("visited 1 of 7")
+               for f in report["failures"]), report["failures"]
