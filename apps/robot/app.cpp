@@ -134,7 +134,7 @@ App::App()
       battery_(batteryCalibration()),
       session_(session::Key(), 0),
       scheduler_(kTasks, this),
-      consoleService_(&board::consoleWrite, scheduler_, {3, &App::formatDeviceLines},
+      consoleService_(&board::consoleWrite, scheduler_, {4, &App::formatDeviceLines},
                       &board::consoleRead, &App::onConsoleLine, &board::consoleInputLost) {}
 
 void App::run() {
@@ -507,9 +507,15 @@ void App::formatDeviceLines(void* self, common::TextBuffer& out, uint8_t index) 
     out.appendField(PN_FLASH_STRING("skipped"), n.nodesSkipped);
     out.appendField(PN_FLASH_STRING("turns"), n.turnsCompleted);
     out.appendField(PN_FLASH_STRING("delivered"), c.delivered);
+  } else if (index == 3) {
+    // The session's half of the mission line (two lines: each is one console run's work).
+    out.append(PN_FLASH_STRING("session"));
     out.appendField(PN_FLASH_STRING("held"), a.session_.heldRecords());
     out.appendField(PN_FLASH_STRING("store_refused"), a.recordsStoreRefused_);
-    out.appendField(PN_FLASH_STRING("commands_refused"), a.missionStatus().commandsRefused);
+    out.appendField(
+        PN_FLASH_STRING("commands_refused"),
+        static_cast<uint16_t>(a.session_.commandCounters().refused() + a.navigatorRefused_ +
+                              a.navigator_.counters().commandsRefused));
     out.appendField(PN_FLASH_STRING("boot"), a.session_.bootId());
     out.append(PN_FLASH_STRING(" key="))
         .append(a.hasKey_ ? PN_FLASH_STRING("set") : PN_FLASH_STRING("none"));
