@@ -56,7 +56,7 @@ void App::run() {
   if (status == ConfigStatus::Ok) {
     draft_ = loaded;
   }
-  UplinkEvent event;
+  UplinkEvent event = {};
   node_.begin(status == ConfigStatus::Ok ? &loaded : nullptr, status, 0, event);
   if (aat_.start()) {
     board::attachAatInterrupt(&App::onAatInterrupt, this);
@@ -110,7 +110,7 @@ __attribute__((always_inline)) inline void App::advertise() {
 // whose ack or command goes back from the DET and whose event goes up the uplink.
 __attribute__((always_inline)) inline void App::exchange() {
   while (det_.service(packet_)) {
-    UplinkEvent event;
+    UplinkEvent event = {};
     event.kind = UplinkKind::None;
     if (node_.onDetPacket(packet_.payload, packet_.length, packet_.rssiDbm, nowMs(), outgoing_,
                           event) &&
@@ -155,7 +155,7 @@ void App::formatDeviceLine(void* self, common::TextBuffer& out, uint8_t) {
 
 bool App::nextUplinkLine(void* self, common::TextBuffer& line) {
   App& a = app(self);
-  UplinkEvent event;
+  UplinkEvent event = {};
   if (!a.uplinkQueue_.pop(event)) {
     return false;
   }
@@ -167,7 +167,7 @@ bool App::nextUplinkLine(void* self, common::TextBuffer& line) {
 // save` writes it and restarts the node on it, `relay service on|off` takes the node in or out.
 void App::onConsoleLine(void* self, char* line, common::TextBuffer& reply) {
   App& a = app(self);
-  UplinkEvent event;
+  UplinkEvent event = {};
   event.kind = UplinkKind::None;
   switch (runConsoleCommand(line, a.draft_, reply)) {
     case ConsoleAction::Save:

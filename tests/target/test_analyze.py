@@ -64,7 +64,7 @@ def _check_contract(report: dict, tasks: list[str]) -> None:
 
 
 @pytest.mark.parametrize("board,tasks", [
-    ("robot", ["radio", "imu", "control", "sensors", "heartbeat", "console"]),
+    ("robot", ["radio", "imu", "control", "sensors", "heartbeat", "console", "navigation"]),
     ("relay", ["aat", "det", "heartbeat", "console"]),
 ])
 def test_every_image_fits_its_board_budgets(board, tasks, request):
@@ -76,8 +76,12 @@ def test_every_image_fits_its_board_budgets(board, tasks, request):
     # The static bound is complete (no unresolved call, no recursion) and covers what the
     # painted stack showed in every run.
     assert report["unresolved_calls"] == [] and report["stack"]["recursion"] == []
-    assert ram["stack_static_worst_bytes"] >= ram["stack_measured_bytes"] > 100
-    assert ram["stack_measured_bytes"] >= ram["stack_sp_min_bytes"] - 3
+    assert ram["stack_static_worst_bytes"] >= max(ram["stack_measured_bytes"],
+                                                  ram["stack_sp_min_bytes"])
+    assert ram["stack_measured_bytes"] > 100
+    # Paint is only written below the deepest SP: a frame reserved and not written shows in the
+    # SP (the relay's RelayNode::begin on a blank configuration: 143 B), never the other way.
+    assert ram["stack_measured_bytes"] <= ram["stack_sp_min_bytes"] + 3
     assert ram["headroom_static_bytes"] == (ram["budget_bytes"] - ram["data_bss_bytes"]
                                             - ram["stack_static_worst_bytes"])
     assert "analyze board=" in proc.stdout and "verdict=pass" in proc.stdout
@@ -86,11 +90,14 @@ def test_every_image_fits_its_board_budgets(board, tasks, request):
 def test_robot_report_covers_the_control_run(robot_report):
     _, report = robot_report
     tasks = {t["name"]: t for t in report["tasks"]}
-    # The control task runs at 200 Hz through the whole 0.5 m/s run and is the deepest task.
+    # The control task runs at 200 Hz through the whole 0.5 m/s run; the deepest task is the
+    # console, which checks a whole mission map typed in (`map ...`) before it replaces the one
+    # in force.
     run = report["runs"][0]
     assert run["name"] == "track-0.5" and run["ticks"] > 3000
-    assert tasks["control"]["stack_static_bytes"] == max(
+    assert tasks["console"]["stack_static_bytes"] == max(
         t["stack_static_bytes"] for t in report["tasks"])
+    assert tasks["control"]["stack_static_bytes"] >= 300
     assert tasks["control"]["runs_observed"] >= 0.9 * 200 * run["seconds"]
     isrs = {i["name"]: i for i in report["isrs"]}
     for encoder_vector in ("__vector_4", "__vector_5", "__vector_6", "__vector_11"):

@@ -63,8 +63,10 @@ def disarmed_from_s(rows: list[dict], after_s: float) -> float | None:
 def test_radio_loss_halves_the_packets_reaching_the_rx_fifo(tmp_path):
     clean, _, _ = run_with_faults(tmp_path, "")
     lossy, _, _ = run_with_faults(tmp_path, "faults:\n  - {kind: radioLoss, atS: 0, lossRate: 0.5}\n")
-    assert clean["link"]["radio_packets_into_rx_fifo"] == 50
-    assert 15 <= lossy["link"]["radio_packets_into_rx_fifo"] <= 35
+    # The relay node's own firmware advertises every 92..107 ms: every one arrives when clean.
+    sent = clean["relay_nodes"][0]["packets_sent"]
+    assert 45 <= sent <= 55 and clean["link"]["radio_packets_into_rx_fifo"] == sent
+    assert 0.3 * sent <= lossy["link"]["radio_packets_into_rx_fifo"] <= 0.7 * sent
 
 
 def test_corrupt_packets_fail_the_firmware_crc_check(tmp_path):
@@ -73,7 +75,7 @@ def test_corrupt_packets_fail_the_firmware_crc_check(tmp_path):
         tmp_path, "faults:\n  - {kind: radioCorruption, atS: 0, bitErrorRate: 0.01}\n")
     # Every packet still reaches the FIFO; those with bit errors carry CRC_OK = 0 and the
     # firmware does not count them as received.
-    assert report["link"]["radio_packets_into_rx_fifo"] == 50
+    assert report["link"]["radio_packets_into_rx_fifo"] == report["relay_nodes"][0]["packets_sent"]
     good = int(re.search(r"radio_rx=(\d+)", last_devices(clean)).group(1))
     kept = int(re.search(r"radio_rx=(\d+)", last_devices(corrupt)).group(1))
     assert kept < good - 3, (kept, good)
