@@ -358,8 +358,10 @@ __attribute__((always_inline)) inline void App::navigate() {
   in.recordsUndeliverable = session_.undeliveredInExchange();
 
   const NavigatorOutputs out = navigator_.step(in, now);
+  // The command is in force every step (a TrackSpeed set-point changes without a new phase);
+  // only a new phase restarts the controller's phase logic.
+  motionCommand_ = out.command;
   if (out.commandIsNew) {
-    motionCommand_ = out.command;
     if (out.command.phase == MotionPhase::Turn) {
       turnGeometry_ = out.geometry;
     }

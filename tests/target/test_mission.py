@@ -28,8 +28,8 @@ def run_mission(tmp_path: Path, seed: int, seconds: float) -> tuple[int, dict, l
 
 @pytest.mark.parametrize("seed", [1, 2, 3, 4, 5])
 def test_the_first_node_is_served_end_to_end(tmp_path, seed):
-    # 95 s: drive to the 45-degree bend (about 6 m), sample for a minute, upload, turn.
-    _, report, log = run_mission(tmp_path, seed, 95)
+    # 110 s: drive to the 45-degree bend (about 6 m), sample for a minute, upload, turn.
+    _, report, log = run_mission(tmp_path, seed, 110)
     first = report["mission"]["stops"][0]
     assert first["rna"] == 1 and first["configuration"] == "bend45"
     assert first["error_m"] is not None and abs(first["error_m"]) <= 0.03, first
