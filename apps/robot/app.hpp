@@ -54,6 +54,8 @@ class App {
   static void onImuInterrupt(void* self);
 
   MissionStatus missionStatus() const;
+  /// Before run(): the navigator's tuning (the SIL's --naive-stop compares the paper's policy).
+  void configureNavigator(const NavigatorConfig& config) { navigator_ = Navigator(config); }
 
  private:
   enum TaskIndex : uint8_t {

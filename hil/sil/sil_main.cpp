@@ -4,7 +4,7 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Usage: pipenav-sil SCENARIO.yaml [--json FILE] [--csv DIR] [--seed N] [--seconds S]
-//                                  [--console FILE] [--log FILE]
+//                                  [--console FILE] [--log FILE] [--naive-stop]
 // Without --seconds a run lasts the scenario's control.durationS, else 10 s.
 // Exit status: 0 the run passed; 1 it failed (the report says why); 2 bad arguments or a bad
 // scenario file (the message names the file, line and field).
@@ -64,6 +64,7 @@ struct Options {
   std::string csvDirectory;
   std::string consolePath;
   std::string logPath;  ///< the mission log; "-" is stderr
+  bool isNaiveStop = false;  ///< the robot stops on the first RNA heard (the paper's policy)
   std::optional<uint64_t> seed;
   std::optional<double> seconds;  ///< --seconds; else the scenario's control.durationS
 };
@@ -71,7 +72,7 @@ struct Options {
 [[noreturn]] void usage(const std::string& problem) {
   std::cerr << "pipenav-sil: " << problem << "\n"
             << "usage: pipenav-sil SCENARIO.yaml [--json FILE] [--csv DIR] [--seed N]"
-               " [--seconds S] [--console FILE] [--log FILE]\n";
+               " [--seconds S] [--console FILE] [--log FILE] [--naive-stop]\n";
   std::exit(2);
 }
 
@@ -117,6 +118,8 @@ Options parseOptions(int argc, char** argv) {
       options.consolePath = argv[++i];
     } else if (arg == "--log" && hasValue) {
       options.logPath = argv[++i];
+    } else if (arg == "--naive-stop") {
+      options.isNaiveStop = true;
     } else if (arg == "--seed" && hasValue) {
       options.seed = wholeNumber(argv[++i], kMaxSeed);
       if (!options.seed) {
@@ -538,6 +541,11 @@ int main(int argc, char** argv) {
   kernel::port::host::setStopAtCycles(0);
   static robot::App robotFirmware;  // as on the target: one static object
   run.robot = &robotFirmware;
+  if (options.isNaiveStop) {
+    robot::NavigatorConfig naive;
+    naive.naiveStop = true;
+    robotFirmware.configureNavigator(naive);
+  }
   const Clock::time_point wallStart = Clock::now();
   robotFirmware.run();
   const double wallS = std::chrono::duration<double>(Clock::now() - wallStart).count();

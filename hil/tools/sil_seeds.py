@@ -75,6 +75,9 @@ def figures(report: dict[str, Any]) -> dict[str, float]:
             add(f"turn.{field}", turn.get(field))
         if isinstance(turn.get("rotation_error_deg"), (int, float)):
             add("turn.abs_rotation_error_deg", abs(turn["rotation_error_deg"]))
+    # A mission's stops: every stop error of the run ('stop_error_m' over all stops of all runs).
+    for item in report.get("stop_error_m") or []:
+        add("stop_error_m", item)
     for name, value in (report.get("metrics") or {}).items():
         for item in value if isinstance(value, list) else [value]:
             add(name, item)

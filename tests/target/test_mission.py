@@ -51,3 +51,15 @@ def test_an_unfinished_mission_fails_and_says_why(tmp_path):
     assert any("the mission did not end" in f for f in report["failures"]), report["failures"]
     assert any(f.startswith("visited 0 of 7") or f.startswith("visited 1 of 7")
                for f in report["failures"]), report["failures"]
+
+
+def test_the_naive_policy_stops_where_it_first_hears_the_node(tmp_path):
+    # The paper's robot stopped wherever the RNA was first heard; ours stops at the inlet.
+    report = tmp_path / "naive.json"
+    subprocess.run([str(SIL), str(MISSION), "--seed", "2", "--seconds", "40", "--naive-stop",
+                    "--json", str(report), "--console", "/dev/null"],
+                   capture_output=True, text=True, timeout=300)
+    naive = json.loads(report.read_text())["mission"]["stops"][0]
+    _, ours, _ = run_mission(tmp_path, 2, 40)
+    assert naive["error_m"] is not None and naive["error_m"] < -0.2, naive
+    assert abs(ours["mission"]["stops"][0]["error_m"]) <= 0.03
