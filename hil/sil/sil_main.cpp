@@ -63,7 +63,7 @@ struct Options {
   std::string jsonPath;
   std::string csvDirectory;
   std::string consolePath;
-  std::string logPath;  ///< the mission log; "-" is stderr
+  std::string logPath;       ///< the mission log; "-" is stderr
   bool isNaiveStop = false;  ///< the robot stops on the first RNA heard (the paper's policy)
   std::optional<uint64_t> seed;
   std::optional<double> seconds;  ///< --seconds; else the scenario's control.durationS
