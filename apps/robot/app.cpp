@@ -168,10 +168,9 @@ void App::run() {
 void App::loadConfiguration() {
   uint16_t bootId = 0;
   session::BootCounter<Storage> bootCounter(storage_, kBootCounterAddress);
+  // The new number is written in the background (the console task polls the EEPROM), long
+  // before the first packet of an exchange (the first stop is minutes away).
   const session::BootCounterStatus bootStatus = bootCounter.advance(bootId);
-  while (!board::Eeprom::isIdle()) {
-    board::Eeprom::poll();  // the new boot number must be kept before the first packet
-  }
   session::Key key;
   hasKey_ = loadDeploymentKey(storage_, key) && bootStatus != session::BootCounterStatus::Lost &&
             bootStatus != session::BootCounterStatus::StorageError;

@@ -4,7 +4,7 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Usage: pipenav-sil SCENARIO.yaml [--json FILE] [--csv DIR] [--seed N] [--seconds S]
-//                                  [--console FILE] [--log FILE] [--naive-stop]
+//                                  [--console FILE] [--log FILE] [--mission] [--naive-stop]
 // Without --seconds a run lasts the scenario's control.durationS, else 10 s.
 // Exit status: 0 the run passed; 1 it failed (the report says why); 2 bad arguments or a bad
 // scenario file (the message names the file, line and field).
@@ -65,6 +65,7 @@ struct Options {
   std::string consolePath;
   std::string logPath;       ///< the mission log; "-" is stderr
   bool isNaiveStop = false;  ///< the robot stops on the first RNA heard (the paper's policy)
+  bool isMission = false;    ///< --mission: the robot is deployed and runs the mission itself
   std::optional<uint64_t> seed;
   std::optional<double> seconds;  ///< --seconds; else the scenario's control.durationS
 };
@@ -72,7 +73,7 @@ struct Options {
 [[noreturn]] void usage(const std::string& problem) {
   std::cerr << "pipenav-sil: " << problem << "\n"
             << "usage: pipenav-sil SCENARIO.yaml [--json FILE] [--csv DIR] [--seed N]"
-               " [--seconds S] [--console FILE] [--log FILE] [--naive-stop]\n";
+               " [--seconds S] [--console FILE] [--log FILE] [--mission] [--naive-stop]\n";
   std::exit(2);
 }
 
@@ -120,6 +121,8 @@ Options parseOptions(int argc, char** argv) {
       options.logPath = argv[++i];
     } else if (arg == "--naive-stop") {
       options.isNaiveStop = true;
+    } else if (arg == "--mission") {
+      options.isMission = true;
     } else if (arg == "--seed" && hasValue) {
       options.seed = wholeNumber(argv[++i], kMaxSeed);
       if (!options.seed) {
@@ -495,7 +498,10 @@ int main(int argc, char** argv) {
       std::max<uint32_t>(1, static_cast<uint32_t>(std::lround(0.001 / world.stepS())));
   const std::optional<double> scenarioSeconds =
       scenario.control ? scenario.control->durationS : std::nullopt;
-  run.isMission = !scenario.control;
+  if (options.isMission && scenario.control) {
+    usage("--mission: the scenario has a control section (the rig's commands would take over)");
+  }
+  run.isMission = options.isMission;
   const double seconds = options.seconds.value_or(
       scenarioSeconds.value_or(run.isMission ? kDefaultMissionSeconds : kDefaultSeconds));
   run.limitMs = static_cast<uint32_t>(std::lround(seconds * 1000.0));

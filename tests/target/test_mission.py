@@ -20,7 +20,8 @@ MISSION = ROOT / "hil" / "scenarios" / "mission-network.yaml"
 def run_mission(tmp_path: Path, seed: int, seconds: float) -> tuple[int, dict, list[str]]:
     report = tmp_path / f"mission-{seed}.json"
     log = tmp_path / f"mission-{seed}.log"
-    done = subprocess.run([str(SIL), str(MISSION), "--seed", str(seed), "--seconds", str(seconds),
+    done = subprocess.run([str(SIL), str(MISSION), "--mission", "--seed", str(seed),
+                           "--seconds", str(seconds),
                            "--json", str(report), "--log", str(log), "--console", "/dev/null"],
                           capture_output=True, text=True, timeout=300)
     return done.returncode, json.loads(report.read_text()), log.read_text().splitlines()
@@ -56,7 +57,8 @@ def test_an_unfinished_mission_fails_and_says_why(tmp_path):
 def test_the_naive_policy_stops_where_it_first_hears_the_node(tmp_path):
     # The paper's robot stopped wherever the RNA was first heard; ours stops at the inlet.
     report = tmp_path / "naive.json"
-    subprocess.run([str(SIL), str(MISSION), "--seed", "2", "--seconds", "40", "--naive-stop",
+    subprocess.run([str(SIL), str(MISSION), "--mission", "--seed", "2", "--seconds", "40",
+                    "--naive-stop",
                     "--json", str(report), "--console", "/dev/null"],
                    capture_output=True, text=True, timeout=300)
     naive = json.loads(report.read_text())["mission"]["stops"][0]

@@ -14,7 +14,7 @@ import pytest
 
 from conftest import SimavrRun
 
-TASKS = ("radio", "imu", "control", "sensors", "heartbeat", "console")
+TASKS = ("radio", "imu", "control", "sensors", "heartbeat", "console", "navigation")
 # 0.2 m/s on a 0.03 m wheel with 1216 counts per revolution: 0.2 / 0.03 / (2 pi) * 1216.
 EDGES_PER_S = 1290
 PCT = r"(\d+\.\d)"
