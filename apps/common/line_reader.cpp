@@ -42,6 +42,14 @@ LineReader::Result LineReader::push(uint8_t byte) {
   return Result::Pending;
 }
 
+bool expectWords(uint8_t count, uint8_t wanted, kernel::FlashString usage, TextBuffer& reply) {
+  if (count == wanted) {
+    return true;
+  }
+  reply.append(PN_FLASH_STRING("error: usage: ")).append(usage);
+  return false;
+}
+
 uint8_t splitWords(char* line, const char** words, uint8_t capacity) {
   uint8_t count = 0;
   char* cursor = line;

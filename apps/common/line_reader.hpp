@@ -5,6 +5,9 @@
 
 #include <stdint.h>
 
+#include "apps/common/text_buffer.hpp"
+#include "kernel/progmem.hpp"
+
 namespace common {
 
 class LineReader {
@@ -45,6 +48,10 @@ class LineReader {
 /// Splits `line` in place at runs of spaces into at most `capacity` words. Returns the number of
 /// words, or capacity + 1 if there are more (the first `capacity` are then set).
 uint8_t splitWords(char* line, const char** words, uint8_t capacity);
+
+/// True when a command line has `wanted` words; otherwise `reply` becomes "error: usage: "
+/// and `usage`, the commands' common answer to a wrong number of words.
+bool expectWords(uint8_t count, uint8_t wanted, kernel::FlashString usage, TextBuffer& reply);
 
 /// True if `a` and `b` are the same text.
 bool isSameText(const char* a, const char* b);

@@ -7,6 +7,8 @@
 namespace relay {
 namespace {
 
+using common::expectWords;
+
 constexpr uint8_t kMaxWords = 7;
 
 // `word` is `keyword` (kept in flash: the relay image has 200 B for constants in SRAM).
@@ -55,15 +57,6 @@ bool parseInteger(const char* word, int32_t min, int32_t max, kernel::FlashStrin
   }
   value = parsed;
   return true;
-}
-
-bool expectWords(uint8_t count, uint8_t wanted, kernel::FlashString usage,
-                 common::TextBuffer& reply) {
-  if (count == wanted) {
-    return true;
-  }
-  reply.append(PN_FLASH_STRING("error: usage: ")).append(usage);
-  return false;
 }
 
 int8_t hexValue(char c) {

@@ -7,6 +7,8 @@
 namespace robot {
 namespace {
 
+using common::expectWords;
+
 constexpr float kRadPerDeg = 3.14159265f / 180.0f;
 constexpr float kDegPerRad = 180.0f / 3.14159265f;
 constexpr uint8_t kMaxWords = 6;
@@ -45,15 +47,6 @@ bool parseInRange(const char* word, float min, float max, kernel::FlashString wh
   }
   value = parsed;
   return true;
-}
-
-bool expectWords(uint8_t count, uint8_t wanted, kernel::FlashString usage,
-                 common::TextBuffer& reply) {
-  if (count == wanted) {
-    return true;
-  }
-  reply.append(PN_FLASH_STRING("error: usage: ")).append(usage);
-  return false;
 }
 
 }  // namespace
