@@ -23,9 +23,6 @@ constexpr std::size_t kStackBytes = 256 * 1024;
 constexpr uint8_t kDeliveredLqi = 20;
 /// A console line longer than this is kept in pieces.
 constexpr std::size_t kMaxLineBytes = 512;
-/// Uplink lines ("PNU1 ...", one per event) are all kept; of the others (banner, status reports:
-/// several a second for hours) only the latest.
-constexpr std::size_t kKeptStatusLines = 64;
 
 int8_t clampRssi(double dbm) { return static_cast<int8_t>(std::clamp(dbm, -128.0, 127.0)); }
 
@@ -125,7 +122,6 @@ class RelayNodes::Node {
   uint16_t rna() const { return rna_; }
   board::Instance& board() { return board_; }
   bool hasEnded() const { return firmware_.hasEnded(); }
-  const std::vector<std::string>& lines() const { return lines_; }
   const std::vector<std::string>& uplink() const { return uplink_; }
   RelayNodeCounters& counters() { return counters_; }
 
@@ -146,13 +142,10 @@ class RelayNodes::Node {
         if (!node->partial_.empty() && node->partial_.back() == '\r') {
           node->partial_.pop_back();
         }
+        // Uplink lines ("PNU1 ...", one per event) are kept; the banner and the status reports
+        // (several lines a second for hours) are not.
         if (node->partial_.rfind("PNU", 0) == 0) {
           node->uplink_.push_back(node->partial_);
-        } else {
-          if (node->lines_.size() == kKeptStatusLines) {
-            node->lines_.erase(node->lines_.begin());
-          }
-          node->lines_.push_back(node->partial_);
         }
         node->partial_.clear();
         if (c == '\n') {
@@ -167,7 +160,6 @@ class RelayNodes::Node {
   board::Instance board_;
   std::unique_ptr<relay::App> app_;
   Coroutine firmware_;
-  std::vector<std::string> lines_;
   std::vector<std::string> uplink_;
   std::string partial_;
   RelayNodeCounters counters_;
@@ -232,10 +224,6 @@ void RelayNodes::step(uint32_t /*nowMs*/) {
 std::size_t RelayNodes::size() const { return nodes_.size(); }
 
 RelayNodeCounters RelayNodes::counters(std::size_t node) const { return nodes_[node]->counters(); }
-
-const std::vector<std::string>& RelayNodes::consoleLines(std::size_t node) const {
-  return nodes_[node]->lines();
-}
 
 const std::vector<std::string>& RelayNodes::uplinkLines(std::size_t node) const {
   return nodes_[node]->uplink();

@@ -2,7 +2,7 @@
 // one per relay node of the scenario, each on a native board instance of its own with its
 // configuration (RNA, the junction's command from the route, the deployment key) in its EEPROM,
 // run as a coroutine in lock-step with the world, its AAT and DET radios on the world's air and
-// its console (the base-station uplink) kept line by line.
+// its uplink lines (the base station's side of its console) kept.
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
@@ -53,9 +53,6 @@ class RelayNodes {
 
   std::size_t size() const;
   RelayNodeCounters counters(std::size_t node) const;
-  /// The node's latest console lines other than its uplink (banner, status reports), oldest
-  /// first, at most 64.
-  const std::vector<std::string>& consoleLines(std::size_t node) const;
   /// Every uplink line the node wrote ("PNU1 ...", docs/relay.md), oldest first.
   const std::vector<std::string>& uplinkLines(std::size_t node) const;
   /// Nodes whose firmware stopped (returned from its main loop, or its watchdog expired).
