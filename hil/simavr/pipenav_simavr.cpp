@@ -334,14 +334,26 @@ void printProfile(const CycleProfile& profile, uint64_t endCycle) {
   }
 }
 
-// Runs of one function, from its entry (the PC at its first instruction) to its return (the SP
-// above the one at entry: `ret` popped the return address). Nested runs (recursion, or an ISR
-// that calls it again) are kept on a stack.
+// Runs of one function, from its entry (the PC at its first instruction) to its return (a `ret`
+// or `reti` that leaves the SP above the one at entry). Nested runs (recursion, or an ISR that
+// calls it again) are kept on a stack. Only a return closes a run: avr-gcc's epilogues write SPH
+// before SPL, so between the two the SP can read up to 255 bytes too high, and a rule on the SP
+// alone ended a caller's run inside every callee whose frame crossed a 256-byte page.
 struct FunctionTimer {
   std::string name;
   std::vector<std::pair<uint16_t, uint64_t>> open;  // (SP at entry, cycle at entry)
   std::vector<uint64_t> runs;                       // cycles of each completed run
 };
+
+// The instruction at flash word `word` is `ret` (0x9508) or `reti` (0x9518).
+bool isReturn(const avr_t& avr, uint32_t word) {
+  const uint32_t byte = word * 2U;
+  if (byte + 1U > avr.flashend) {
+    return false;
+  }
+  const uint16_t opcode = static_cast<uint16_t>(avr.flash[byte] | (avr.flash[byte + 1U] << 8));
+  return opcode == 0x9508U || opcode == 0x9518U;
+}
 
 void printTimers(const std::vector<FunctionTimer>& timers) {
   for (const FunctionTimer& t : timers) {
@@ -716,8 +728,9 @@ int main(int argc, char** argv) {
     }
     if (!timers.empty()) {
       const uint16_t sp = stackPointer(avr);
+      const bool returned = isReturn(*avr, pcBefore);
       for (FunctionTimer& t : timers) {
-        while (!t.open.empty() && sp > t.open.back().first) {
+        while (returned && !t.open.empty() && sp > t.open.back().first) {
           t.runs.push_back(avr->cycle - t.open.back().second);
           t.open.pop_back();
         }

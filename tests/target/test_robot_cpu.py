@@ -18,6 +18,8 @@ TASKS = ("radio", "imu", "control", "sensors", "heartbeat", "console", "navigati
 # 0.2 m/s on a 0.03 m wheel with 1216 counts per revolution: 0.2 / 0.03 / (2 pi) * 1216.
 EDGES_PER_S = 1290
 PCT = r"(\d+\.\d)"
+CONTROL_TASK = "robot::App::controlTask(void*)"
+CYCLES_PER_US = 16
 
 
 def _pct_fields(line: str) -> dict[str, float]:
@@ -33,7 +35,7 @@ def tracking_run(robot_elf: Path, simavr_runner: Path) -> SimavrRun:
     args = [
         str(simavr_runner), str(robot_elf), "--seconds", "5.9", "--mpu6050",
         "--encoders", str(EDGES_PER_S), "--encoders-from", "2.0",
-        "--uart-in", "motion track 0.2\r\n", "--profile-from", "4.2",
+        "--uart-in", "motion track 0.2\r\n", "--profile-from", "4.2", "--time", CONTROL_TASK,
     ]
     proc = subprocess.run(args, capture_output=True, timeout=120)
     stderr = proc.stderr.decode(errors="replace")
@@ -111,3 +113,27 @@ def test_cpu_lines_are_present_and_consistent(tracking_run):
     encoder_isrs = re.findall(r"^profile_isr vector=\d+ name=(INT[345]|PCINT2) ", run.stderr,
                               re.M)
     assert sorted(encoder_isrs) == ["INT3", "INT4", "INT5", "PCINT2"], run.stderr
+
+
+def test_the_runners_function_timer_agrees_with_the_firmwares_own_task_timing(tracking_run):
+    """scripts/analyze takes every task's WCET and median from the runner's --time. Both it and
+    the kernel count a run from entry to return with the interrupts that land in it, so they
+    must agree. (The runner used to end a run whenever the SP rose above the entry's; an
+    epilogue writes SPH before SPL, so every callee whose frame crossed a 256-byte page ended
+    its callers' runs early: it timed this task at a median of 387 us and a worst of 505 us
+    where the kernel measured 983 and 1,237.)"""
+    run = tracking_run
+    timed = re.search(r"^time function=(.+) count=(\d+) min_cyc=(\d+) median_cyc=(\d+) "
+                      r"max_cyc=(\d+) total_cyc=(\d+)$", run.stderr, re.M)
+    assert timed and timed[1] == CONTROL_TASK, run.stderr
+    runs, median, worst = int(timed[2]), int(timed[4]), int(timed[5])
+    control = run.last_fields("task control ")
+    assert runs >= control["runs"], (runs, control)
+    # The kernel's worst includes its two cycle-counter reads; the runner's run may also
+    # have a later worst than the last report saw.
+    firmware_worst = control["max_us"] * CYCLES_PER_US
+    assert firmware_worst - 200 <= worst <= 1.1 * firmware_worst, (worst, control)
+    # In motion the median run times the 200 runs a second is the firmware's CPU share.
+    share_pct = _pct_fields([line for line in run.lines() if line.startswith("task control ")][-1])
+    assert median * 200 / 16e6 * 100 == pytest.approx(share_pct["cpu_pct"], rel=0.15), (
+        median, share_pct)
