@@ -223,6 +223,7 @@ void SchedulerCore::releaseAndRun(uint32_t releaseTick, bool hasTick, uint16_t e
     // Without a periodic task, 65535 ticks on: the signalled tasks still run on their events.
     earliestRelease_ = releaseTick + soonest;
   }
+  releasedThisPass_ = released;
   uint16_t toRun = static_cast<uint16_t>(released | events);
   const TaskSpec* spec = specs_;
   TaskRuntime* rt = runtime_;

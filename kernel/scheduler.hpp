@@ -99,6 +99,10 @@ class SchedulerCore {
   /// Index of the task with this name, or -1.
   int8_t findTask(const char* name) const;
 
+  /// Task `index` has a periodic release in the tick pass now running (whether or not it has
+  /// run yet): lets a task leave work out of a tick that a long task needs. Task context.
+  bool isReleasedThisPass(uint8_t index) const { return (releasedThisPass_ >> index) & 1U; }
+
   /// Ticks since start() (1 ms each), read atomically: the apps' millisecond clock. Task context.
   static uint32_t nowTicks();
 
@@ -125,6 +129,7 @@ class SchedulerCore {
   void* context_;
 
   volatile uint16_t eventMask_ = 0;   // bit i: task i signalled
+  uint16_t releasedThisPass_ = 0;     // bit i: task i released by the pass in progress
   volatile bool isPassBusy_ = false;  // a tick pass is in progress
   // Ticks that arrived during the current pass (one byte: read atomically without a lock).
   // While it is 0 every task of the pass completes in the tick it was released in, so no

@@ -281,9 +281,13 @@ void App::takeRadioEvent(session::SessionEvent event, int8_t rssiDbm) {
 
 // Every 2 ms, and at once on data-ready: moves the IMU's bus state machine on (a burst read takes
 // ~0.5 ms on the wire, the task never waits for it) and converts a new sample.
+// The sample's conversion (~1,900 cycles with the interrupts that land in it) stays out of a
+// tick with a control run: the two together overran the 1-ms tick (docs/kernel.md, "Tick
+// budget"). The control step uses the newest converted sample; a new one waits at most the
+// 2 ms to this task's next release.
 __attribute__((always_inline)) inline void App::serviceImu() {
   imu_.update();
-  if (imu_.takeSample(imuSample_)) {
+  if (!scheduler_.isReleasedThisPass(kControlTask) && imu_.takeSample(imuSample_)) {
     isImuSampleFresh_ = true;
   }
 }

@@ -162,6 +162,33 @@ TEST_F(SchedulerTest, SignalledPeriodicTaskRunsOnceInATickPass) {
   EXPECT_EQ(scheduler.dispatch(), 1U);
 }
 
+// A task asks whether another one is released in the pass it runs in (the robot's IMU task
+// leaves its conversion out of a control tick): true in the release ticks, before and after
+// that task's run; false in its other ticks and in a pass that runs only signalled tasks.
+kernel::SchedulerCore* queried = nullptr;
+std::vector<std::pair<uint64_t, bool>> releasedSeen;  // (tick, task 1 released)
+void queryTask(void*) { releasedSeen.emplace_back(tickIndexNow(), queried->isReleasedThisPass(1)); }
+
+TEST_F(SchedulerTest, ATaskSeesWhichTasksThePassReleased) {
+  const kernel::TaskSpec tasks[] = {
+      {"query", &queryTask, 1, 0, 100}, {"b", &taskB, 5, 2, 100}, {"late", &queryTask, 1, 0, 100}};
+  kernel::Scheduler<3> scheduler(tasks);
+  queried = &scheduler;
+  releasedSeen.clear();
+  scheduler.start();
+  tickAndDispatch(scheduler, 13);  // the last tick pass, tick 12, released b
+  ASSERT_EQ(releasedSeen.size(), 26U);
+  for (size_t i = 0; i < releasedSeen.size(); ++i) {
+    const uint64_t tick = releasedSeen[i].first;
+    EXPECT_EQ(releasedSeen[i].second, tick % 5 == 2) << "run " << i << " at tick " << tick;
+  }
+  releasedSeen.clear();
+  scheduler.signal(0);  // between ticks: a pass of signalled tasks only
+  scheduler.dispatch();
+  ASSERT_EQ(releasedSeen.size(), 1U);
+  EXPECT_FALSE(releasedSeen[0].second);
+}
+
 TEST_F(SchedulerTest, BudgetOverrunIsCountedAndTimesAreMeasured) {
   const kernel::TaskSpec tasks[] = {{"a", &taskA, 2, 0, 100}, {"b", &taskB, 2, 0, 100}};
   kernel::Scheduler<2> scheduler(tasks);
