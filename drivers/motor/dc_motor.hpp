@@ -20,10 +20,17 @@ struct BridgeOutput {
 class MotorCommand {
  public:
   static constexpr int16_t kFullScalePermille = 1000;
+  /// The largest change a target can ask for: full reverse to full forward.
+  static constexpr uint16_t kFullSwingPermille = 2U * kFullScalePermille;
 
   /// @param slewPermillePerMs largest duty change per millisecond (> 0); limits current
   ///        spikes and gear shocks on reversal.
-  explicit MotorCommand(uint16_t slewPermillePerMs) : slewPermillePerMs_(slewPermillePerMs) {}
+  explicit MotorCommand(uint16_t slewPermillePerMs)
+      : slewPermillePerMs_(slewPermillePerMs),
+        fullSwingMs_(slewPermillePerMs == 0
+                         ? UINT16_MAX
+                         : static_cast<uint16_t>((kFullSwingPermille + slewPermillePerMs - 1U) /
+                                                 slewPermillePerMs)) {}
 
   /// Sets the wanted duty in permille of full voltage, clamped to -1000..1000 (+ = forward).
   void setTarget(int16_t dutyPermille);
@@ -39,9 +46,28 @@ class MotorCommand {
 
  private:
   uint16_t slewPermillePerMs_;
+  // Elapsed time from which the slew limit allows a full swing: advance() stays in 16 bits.
+  uint16_t fullSwingMs_;
   int16_t target_ = 0;
   int16_t output_ = 0;
 };
+
+// Inline: every DcMotor passes its channel's constant TOP, so the scale folds at compile time.
+inline BridgeOutput MotorCommand::bridge(uint16_t top) const {
+  BridgeOutput out;
+  const uint16_t magnitude = static_cast<uint16_t>(output_ < 0 ? -output_ : output_);
+  // magnitude * top / 1000 as magnitude * ceil(top 2^15 / 1000) / 2^15: one 16 x 16 multiply
+  // and byte moves on the AVR (a division is ~600 cycles). The scale exceeds top / 1000 by
+  // less than 2^-15, so the result is at most one count above the exact quotient, never below,
+  // and full duty gives TOP (checked for every duty and TOP up to 1023 in dc_motor_test.cpp).
+  const uint16_t scale =
+      static_cast<uint16_t>((static_cast<uint32_t>(top) * 32768UL + 999UL) / 1000UL);
+  const uint32_t product = static_cast<uint32_t>(magnitude) * scale;  // < 2^31
+  out.pwmCounts = static_cast<uint16_t>((product << 1) >> 16);
+  out.inA = output_ > 0;
+  out.inB = output_ < 0;
+  return out;
+}
 
 /// One motor on a PWM channel and two direction pins.
 /// @tparam Pwm  static connect(), setDuty(counts), kTop (avr::TimerPwmChannel or a host fake)

@@ -32,6 +32,36 @@ TEST(MotorCommandTest, SlewLimitsTheOutputAndReachesTheTarget) {
   EXPECT_EQ(command.outputPermille(), -1000);
 }
 
+// advance() works in 16 bits: compare it with the rule in wide arithmetic where the product
+// slew * elapsed would overflow 16 bits (a slow slew over a long time, a fast one over 40 ms).
+TEST(MotorCommandTest, AdvanceFollowsTheSlewRuleForAnySlewAndElapsedTime) {
+  const uint16_t slews[] = {1, 7, 20, 333, 2000, 40000};
+  const uint16_t elapsed[] = {0, 1, 5, 33, 40, 99, 100, 1999, 2000, 2001, 40000, 65535};
+  const int16_t targets[] = {-1000, -999, -1, 0, 1, 517, 1000};
+  for (uint16_t slew : slews) {
+    for (uint16_t ms : elapsed) {
+      for (int16_t from : targets) {
+        for (int16_t to : targets) {
+          drivers::MotorCommand command(slew);
+          command.setTarget(from);
+          command.advance(65535);
+          command.setTarget(to);
+          command.advance(ms);
+          const int64_t maxStep = static_cast<int64_t>(slew) * ms;
+          int64_t expected = to;
+          if (to - from > maxStep) {
+            expected = from + maxStep;
+          } else if (from - to > maxStep) {
+            expected = from - maxStep;
+          }
+          EXPECT_EQ(command.outputPermille(), expected)
+              << "slew " << slew << " ms " << ms << " from " << from << " to " << to;
+        }
+      }
+    }
+  }
+}
+
 TEST(MotorCommandTest, StopIsImmediate) {
   drivers::MotorCommand command(1);
   command.setTarget(500);
@@ -66,7 +96,7 @@ TEST(MotorCommandTest, MapsSignedDutyToBridgeInputs) {
 }
 
 TEST(MotorCommandTest, PwmCountsAreWithinOneCountOfTheExactScaling) {
-  for (uint16_t top : {400, 799, 1023}) {
+  for (uint16_t top = 1; top <= 1023; ++top) {
     for (int16_t duty = 0; duty <= 1000; ++duty) {
       drivers::MotorCommand command(2000);
       command.setTarget(duty);
