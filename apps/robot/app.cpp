@@ -281,13 +281,17 @@ void App::takeRadioEvent(session::SessionEvent event, int8_t rssiDbm) {
 
 // Every 2 ms, and at once on data-ready: moves the IMU's bus state machine on (a burst read takes
 // ~0.5 ms on the wire, the task never waits for it) and converts a new sample.
-// The sample's conversion (~1,900 cycles with the interrupts that land in it) stays out of a
-// tick with a control run: the two together overran the 1-ms tick (docs/kernel.md, "Tick
-// budget"). The control step uses the newest converted sample; a new one waits at most the
-// 2 ms to this task's next release.
+// Nothing of this task runs in a tick with a control run: the sample's conversion (~1,900
+// cycles with the interrupts that land in it) and the bus bookkeeping (~700) together with the
+// control step overran the 1-ms tick (docs/kernel.md, "Tick budget"). The control step uses the
+// newest converted sample; a new one (its data-ready flag is kept by the driver) waits at most
+// the 2 ms to this task's next release.
 __attribute__((always_inline)) inline void App::serviceImu() {
+  if (scheduler_.isReleasedThisPass(kControlTask)) {
+    return;
+  }
   imu_.update();
-  if (!scheduler_.isReleasedThisPass(kControlTask) && imu_.takeSample(imuSample_)) {
+  if (imu_.takeSample(imuSample_)) {
     isImuSampleFresh_ = true;
   }
 }
