@@ -52,18 +52,22 @@ class MotorCommand {
   int16_t output_ = 0;
 };
 
-// Inline: every DcMotor passes its channel's constant TOP, so the scale folds at compile time.
+// Inline: every DcMotor passes its channel's constant TOP, so the scale's halves fold at compile
+// time.
 inline BridgeOutput MotorCommand::bridge(uint16_t top) const {
   BridgeOutput out;
   const uint16_t magnitude = static_cast<uint16_t>(output_ < 0 ? -output_ : output_);
-  // magnitude * top / 1000 as magnitude * ceil(top 2^15 / 1000) / 2^15: one 16 x 16 multiply
-  // and byte moves on the AVR (a division is ~600 cycles). The scale exceeds top / 1000 by
-  // less than 2^-15, so the result is at most one count above the exact quotient, never below,
-  // and full duty gives TOP (checked for every duty and TOP up to 1023 in dc_motor_test.cpp).
-  const uint16_t scale =
-      static_cast<uint16_t>((static_cast<uint32_t>(top) * 32768UL + 999UL) / 1000UL);
-  const uint32_t product = static_cast<uint32_t>(magnitude) * scale;  // < 2^31
-  out.pwmCounts = static_cast<uint16_t>((product << 1) >> 16);
+  // magnitude * top / 1000 without a 32-bit division (~600 cycles on the AVR): 4195 / 2^22 is
+  // 1/1000 to 1.6e-4 relative, so the result is at most one count above the exact quotient
+  // (checked for every duty and TOP up to 1023 in dc_motor_test.cpp). Computed exactly as
+  // (magnitude * scale) >> 22 with scale = top * 4195 split into its 16-bit halves: two 16-bit
+  // multiplies, where one 32-bit multiply and a 22-pass shift loop took ~290 cycles.
+  const uint32_t scale = static_cast<uint32_t>(top) * 4195UL;  // < 2^22
+  const uint16_t scaleHigh = static_cast<uint16_t>(scale >> 16);
+  const uint16_t scaleLow = static_cast<uint16_t>(scale);
+  const uint16_t lowPart =
+      static_cast<uint16_t>((static_cast<uint32_t>(magnitude) * scaleLow) >> 16);
+  out.pwmCounts = static_cast<uint16_t>((magnitude * scaleHigh + lowPart) >> 6);
   out.inA = output_ > 0;
   out.inB = output_ < 0;
   return out;

@@ -105,6 +105,11 @@ TEST(MotorCommandTest, PwmCountsAreWithinOneCountOfTheExactScaling) {
       const uint16_t counts = command.bridge(top).pwmCounts;
       ASSERT_GE(counts, exact) << duty << " of " << top;
       ASSERT_LE(counts, exact + 1) << duty << " of " << top;
+      // Bit for bit the map the controller was tuned with: a turn's outcome can move by a degree
+      // for one count (a 15-in wet tee, seed-sweep maximum 2.7 -> 3.5 deg with a rounding that
+      // still met the two bounds above).
+      const uint64_t tuned = (static_cast<uint64_t>(duty) * top * 4195U) >> 22;
+      ASSERT_EQ(counts, tuned) << duty << " of " << top;
     }
     drivers::MotorCommand full(2000);
     full.setTarget(1000);
