@@ -26,7 +26,9 @@ const char* kTwiIrqNames[] = {"8<mpu6050.in", "32>mpu6050.out"};
 
 }  // namespace
 
-void SimavrMpu6050::attach(avr_t* avr, uint8_t address, char intPort, uint8_t intPin) {
+void SimavrMpu6050::attach(avr_t* avr, uint8_t address, char intPort, uint8_t intPin,
+                           double clockErrorPpm) {
+  clockScale_ = 1.0 / (1.0 + clockErrorPpm * 1e-6);
   avr_ = avr;
   address_ = address;
   chip_.setAccelerationMps2(0.0f, 0.0f, static_cast<float>(kGravityMps2));
@@ -43,6 +45,7 @@ void SimavrMpu6050::attach(avr_t* avr, uint8_t address, char intPort, uint8_t in
   intPin_ = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ(intPort), intPin);
   chip_.setIntListener([this](bool level) { avr_raise_irq(intPin_, level ? 1 : 0); });
   avr_raise_irq(intPin_, chip_.intLevel() ? 1 : 0);
+  nextSampleCycle_ = static_cast<double>(avr->frequency / 1000);
   avr_cycle_timer_register(avr, avr->frequency / 1000, &SimavrMpu6050::onSampleClock, this);
 }
 
@@ -89,7 +92,10 @@ avr_cycle_count_t SimavrMpu6050::onSampleClock(avr_t* avr, avr_cycle_count_t whe
   auto* self = static_cast<SimavrMpu6050*>(param);
   self->chip_.produceSample();
   const uint16_t rateHz = self->chip_.sampleRateHz();
-  return when + avr->frequency / (rateHz == 0 ? 1000U : rateHz);
+  self->nextSampleCycle_ +=
+      static_cast<double>(avr->frequency) * self->clockScale_ / (rateHz == 0 ? 1000.0 : rateHz);
+  const auto next = static_cast<avr_cycle_count_t>(self->nextSampleCycle_ + 0.5);
+  return next > when ? next : when + 1;
 }
 
 void SimavrEncoders::attach(avr_t* avr, const Channel (&pins)[3][2], double edgesPerSecond,

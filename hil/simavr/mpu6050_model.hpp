@@ -20,8 +20,11 @@ namespace pnsim {
 class SimavrMpu6050 {
  public:
   /// Connects to TWI 0 at the 7-bit `address` and drives pin `intPin` of port `intPort` ('B')
-  /// with the INT line. Call once, after avr_init() and before the run.
-  void attach(avr_t* avr, uint8_t address, char intPort, uint8_t intPin);
+  /// with the INT line. Call once, after avr_init() and before the run. `clockErrorPpm` is the
+  /// chip's sample clock against its nominal rate: the chip runs on its own oscillator, so on a
+  /// real board the samples drift against the AVR's ticks; at 0 their phase is frozen at boot.
+  void attach(avr_t* avr, uint8_t address, char intPort, uint8_t intPin,
+              double clockErrorPpm = 0.0);
 
   host::Mpu6050Fake& chip() { return chip_; }
   uint32_t samples() const { return chip_.samplesProduced(); }
@@ -37,6 +40,8 @@ class SimavrMpu6050 {
   avr_irq_t* intPin_ = nullptr;
   uint8_t address_ = 0;
   bool isSelected_ = false;
+  double clockScale_ = 1.0;     // sample period / nominal
+  double nextSampleCycle_ = 0;  // exact due time of the next sample clock
 };
 
 /// Quadrature signals on the three encoders' pins at a constant edge rate per wheel.

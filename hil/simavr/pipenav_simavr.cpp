@@ -5,7 +5,8 @@
 // Its own program because libsimavr is GPLv3; nothing else in pipenav links it.
 // Usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps] [--pty|--link-pty]
 //                       [--uart-in TEXT] [--uart-in-file FILE] [--adc CHANNEL=MILLIVOLTS]...
-//                       [--uart-in-at S] [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S]
+//                       [--uart-in-at S] [--read SYMBOL]... [--mpu6050] [--mpu6050-clock-ppm P]
+//                       [--encoders EDGES_PER_S] [--encoders-from S]
 //                       [--profile-from S] [--time FUNCTION]... [--hot N] [--stack]
 //   --timestamps    prefix each UART0 line with the simulated time in seconds
 //   --uart-in       bytes for UART0's receiver, sent 10 ms after reset (simavr paces them)
@@ -13,6 +14,8 @@
 //   --uart-in-at    when the UART input starts, in simulated seconds (default 0.01)
 //   --adc         a constant voltage on an ADC input (0..15), in mV
 //   --mpu6050     an MPU-6050 at rest at TWI address 0x68, data-ready INT on PB4 (robot board)
+//   --mpu6050-clock-ppm  its sample clock's error against the nominal rate, in ppm (default 0:
+//                 the samples keep the phase against the AVR's ticks that boot gave them)
 //   --encoders    quadrature edges on the robot board's three encoders, per wheel per second
 //   --encoders-from  when the edges start, in simulated seconds (default 0.01)
 //   --profile-from  from S seconds on, count the cycles asleep, in each ISR and in the rest
@@ -75,7 +78,8 @@ constexpr uint32_t kDataSpaceOffset = 0x800000;  // avr-gcc places SRAM at 0x800
                "usage: pipenav-simavr IMAGE.elf [--seconds S] [--uart-out FILE] [--timestamps]"
                " [--pty] [--uart-in TEXT] [--uart-in-file FILE] [--uart-in-at S]"
                " [--adc CHANNEL=MILLIVOLTS]..."
-               " [--read SYMBOL]... [--mpu6050] [--encoders EDGES_PER_S] [--encoders-from S]"
+               " [--read SYMBOL]... [--mpu6050] [--mpu6050-clock-ppm P]"
+               " [--encoders EDGES_PER_S] [--encoders-from S]"
                " [--profile-from S]"
                " [--time FUNCTION]... [--hot N] [--stack]\n",
                problem);
@@ -440,6 +444,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<int, uint32_t>> adcInputs;  // (channel, millivolts)
   double uartInputAtS = 0.01;
   bool withMpu6050 = false;
+  double mpu6050ClockPpm = 0.0;
   double encoderEdgesPerSecond = 0.0;
   double encodersFromS = 0.0;
   double profileFromS = -1.0;
@@ -480,6 +485,10 @@ int main(int argc, char** argv) {
       }
     } else if (arg == "--mpu6050") {
       withMpu6050 = true;
+    } else if (arg == "--mpu6050-clock-ppm" && i + 1 < argc) {
+      if (!parseNumber(argv[++i], -50000.0, 50000.0, mpu6050ClockPpm)) {
+        usage("--mpu6050-clock-ppm needs a clock error in ppm, -50000..50000");
+      }
     } else if (arg == "--encoders" && i + 1 < argc) {
       if (!parseNumber(argv[++i], -100000.0, 100000.0, encoderEdgesPerSecond)) {
         usage("--encoders needs edges per second per wheel, -100000..100000 (0 = none)");
@@ -615,7 +624,7 @@ int main(int argc, char** argv) {
   // encoders' A channels on PE4, PE5, PD3 and B channels on PK0..PK2.
   static pnsim::SimavrMpu6050 imu;
   if (withMpu6050) {
-    imu.attach(avr, 0x68, 'B', 4);
+    imu.attach(avr, 0x68, 'B', 4, mpu6050ClockPpm);
   }
   static pnsim::SimavrEncoders encoders;
   if (encoderEdgesPerSecond != 0.0) {

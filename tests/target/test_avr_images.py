@@ -132,6 +132,28 @@ def test_runner_rejects_unknown_symbol_and_bad_image(simavr_runner, robot_elf, t
     assert b"cannot read" in bad.stderr
 
 
+def test_the_imu_models_sample_clock_can_drift_against_the_avr(simavr_runner, robot_elf):
+    """--mpu6050-clock-ppm: a real MPU-6050 samples on its own oscillator, so its samples drift
+    through every phase of the AVR's ticks (scripts/analyze measures with +3000 ppm); 0 keeps
+    the phase boot gave them. The sample count follows the clock."""
+    def samples(*extra: str) -> int:
+        proc = subprocess.run([str(simavr_runner), str(robot_elf), "--seconds", "3", "--mpu6050",
+                               *extra], capture_output=True, timeout=120)
+        assert proc.returncode == 0, proc.stderr
+        found = re.search(rb"^mpu6050 samples=(\d+) ", proc.stderr, re.M)
+        assert found, proc.stderr
+        return int(found[1])
+
+    nominal, fast = samples(), samples("--mpu6050-clock-ppm", "20000")
+    assert nominal > 300
+    # 2 % more samples (the count runs from the driver's configuration, ~0.25 s after boot).
+    assert fast - nominal == pytest.approx(0.02 * nominal, abs=3), (nominal, fast)
+    for bad in ("60000", "nan", "x"):
+        proc = subprocess.run([str(simavr_runner), str(robot_elf), "--mpu6050",
+                               "--mpu6050-clock-ppm", bad], capture_output=True, timeout=60)
+        assert proc.returncode == 2 and b"--mpu6050-clock-ppm needs" in proc.stderr, bad
+
+
 def _flash_command(build_dir: Path) -> str:
     out = subprocess.run(
         ["ninja", "-C", str(build_dir), "-t", "commands", "flash"],
