@@ -46,37 +46,38 @@ void SchedulerCore::start() {
   port::startTick(&tickIsr);
 }
 
-inline bool SchedulerCore::hasPendingWork() const {
-  return ticks_ != ticksDispatched_ || eventMask_ != 0;
-}
-
 void SchedulerCore::run() {
   while (!port::stopRequested()) {
     dispatch();
     // Sleep until there is work. Most wake-ups are interrupts that leave none (an encoder edge,
     // a TWI byte: 16,000 a second at 0.5 m/s), so they go straight back to sleep here instead of
-    // through dispatch() and stopRequested(), which cost ten times as much per wake-up.
+    // through dispatch() and stopRequested(), which cost ten times as much per wake-up: one
+    // flag byte to test, and the idle time summed in 16 bits until the loop ends (the tick ends
+    // it within 1 ms, 16,000 cycles).
+    uint16_t idleCycles = 0;
     for (;;) {
       const uint8_t interruptState = port::lockInterrupts();
-      if (hasPendingWork()) {
+      if (isWorkPending_) {
         port::restoreInterrupts(interruptState);
         break;
       }
       // The window ends after the waking interrupt's ISR has returned: the ISR is counted as
-      // idle (docs/kernel.md says why and how large that is). The tick wakes it within 1 ms, so
-      // 16 bits of the cycle counter hold the window.
+      // idle (docs/kernel.md says why and how large that is).
       const uint16_t sleepStart = port::cycles16();
       port::sleepUntilInterrupt();
-      idleTotalCycles_ += static_cast<uint16_t>(port::cycles16() - sleepStart);  // task context
+      idleCycles = static_cast<uint16_t>(idleCycles + (port::cycles16() - sleepStart));
       if (port::stopRequested()) {
+        idleTotalCycles_ += idleCycles;
         return;
       }
     }
+    idleTotalCycles_ += idleCycles;  // task context
   }
 }
 
 void SchedulerCore::onTick() {
   ticks_ = ticks_ + 1;
+  isWorkPending_ = true;
   if (isPassBusy_) {
     if (ticksDuringPass_ != UINT8_MAX) {
       ticksDuringPass_ = static_cast<uint8_t>(ticksDuringPass_ + 1);
@@ -93,63 +94,7 @@ void SchedulerCore::signal(uint8_t index) {
   }
   CriticalSection lock;
   eventMask_ = static_cast<uint16_t>(eventMask_ | (1U << index));
-}
-
-uint16_t SchedulerCore::dispatch() {
-  uint16_t taskRuns = 0;
-  for (;;) {
-    uint32_t ticksNow;
-    uint16_t events;
-    {
-      CriticalSection lock;
-      ticksNow = ticks_;
-      events = eventMask_;
-      eventMask_ = 0;
-      if (ticksNow != ticksDispatched_) {
-        isPassBusy_ = true;
-        ticksDuringPass_ = 0;
-      }
-    }
-    const bool hasTick = ticksNow != ticksDispatched_;
-    if (!hasTick && events == 0) {
-      return taskRuns;
-    }
-
-    const uint32_t passStart = port::cycles();
-    isPassLate_ = hasTick && ticksNow - ticksDispatched_ > 1;
-    taskCyclesThisPass_ = 0;
-    missedThisPass_ = false;
-    const uint32_t releaseTick = ticksDispatched_;  // ticks count from 0
-    // Wrap-safe "releaseTick >= earliestRelease_" (ticks wrap after 49 days).
-    const bool isAnyDue = hasTick && static_cast<int32_t>(releaseTick - earliestRelease_) >= 0;
-    if (isAnyDue || events != 0) {
-      releaseAndRun(releaseTick, isAnyDue, events, taskRuns);  // a tick pass with nothing due
-    }                                                          // skips the table
-
-    if (hasTick) {
-      ++ticksDispatched_;
-      const uint32_t passCycles = port::cycles() - passStart;
-      dispatchLastCycles_ = passCycles - taskCyclesThisPass_;
-      if (dispatchLastCycles_ > dispatchMaxCycles_) {
-        dispatchMaxCycles_ = dispatchLastCycles_;
-      }
-      dispatchTotalCycles_ += dispatchLastCycles_;
-      // The watchdog is fed only after kWatchdogCleanPasses tick passes in a row in which
-      // every released task completed before its next release. A hung task, or misses that
-      // recur for the watchdog timeout, reset the MCU.
-      if (missedThisPass_) {
-        cleanPasses_ = 0;
-      } else if (cleanPasses_ < kWatchdogCleanPasses) {
-        ++cleanPasses_;
-      }
-      if (cleanPasses_ == kWatchdogCleanPasses) {
-        port::watchdogFeed();
-      } else {
-        saturatingIncrement(watchdogWithheld_);
-      }
-      isPassBusy_ = false;
-    }
-  }
+  isWorkPending_ = true;
 }
 
 // Called from one place only, so inlined there (no call with a 32-bit argument per run).
@@ -161,7 +106,7 @@ __attribute__((always_inline)) inline void SchedulerCore::runTask(const TaskSpec
   const uint32_t begin = port::cycles();
   spec.run(context_);
   const uint32_t elapsed = port::cycles() - begin;
-  taskCyclesThisPass_ += elapsed;
+  taskCyclesThisPass_ = static_cast<uint16_t>(taskCyclesThisPass_ + elapsed);
 
   ++stats.runs;
   stats.lastCycles = elapsed;
@@ -224,14 +169,76 @@ void SchedulerCore::releaseAndRun(uint32_t releaseTick, bool hasTick, uint16_t e
     earliestRelease_ = releaseTick + soonest;
   }
   releasedThisPass_ = released;
+  // Shifted down as the table is walked: one test of bit 0 per task, and the walk ends after
+  // the last task to run.
   uint16_t toRun = static_cast<uint16_t>(released | events);
   const TaskSpec* spec = specs_;
   TaskRuntime* rt = runtime_;
-  for (uint16_t bit = 1U; toRun != 0; ++spec, ++rt, bit = static_cast<uint16_t>(bit << 1)) {
-    if ((toRun & bit) != 0) {
-      toRun = static_cast<uint16_t>(toRun & ~bit);
-      runTask(*spec, *rt, releaseTick, (released & bit) != 0);
+  for (; toRun != 0; ++spec, ++rt, toRun = static_cast<uint16_t>(toRun >> 1),
+                                   released = static_cast<uint16_t>(released >> 1)) {
+    if ((toRun & 1U) != 0) {
+      runTask(*spec, *rt, releaseTick, (released & 1U) != 0);
       ++taskRuns;
+    }
+  }
+}
+
+uint16_t SchedulerCore::dispatch() {
+  uint16_t taskRuns = 0;
+  for (;;) {
+    uint32_t ticksNow;
+    uint16_t events;
+    {
+      CriticalSection lock;
+      isWorkPending_ = false;  // set again by any tick or signal from here on
+      ticksNow = ticks_;
+      events = eventMask_;
+      eventMask_ = 0;
+      if (ticksNow != ticksDispatched_) {
+        isPassBusy_ = true;
+        ticksDuringPass_ = 0;
+      }
+    }
+    const bool hasTick = ticksNow != ticksDispatched_;
+    if (!hasTick && events == 0) {
+      return taskRuns;
+    }
+
+    // The pass's own cost in 16 bits: modulo 2^16, the pass less its tasks is exact while it
+    // is below 4 ms, whatever the tasks took.
+    const uint16_t passStart = port::cycles16();
+    isPassLate_ = hasTick && ticksNow - ticksDispatched_ > 1;
+    taskCyclesThisPass_ = 0;
+    missedThisPass_ = false;
+    const uint32_t releaseTick = ticksDispatched_;  // ticks count from 0
+    // Wrap-safe "releaseTick >= earliestRelease_" (ticks wrap after 49 days).
+    const bool isAnyDue = hasTick && static_cast<int32_t>(releaseTick - earliestRelease_) >= 0;
+    if (isAnyDue || events != 0) {
+      releaseAndRun(releaseTick, isAnyDue, events, taskRuns);  // a tick pass with nothing due
+    }                                                          // skips the table
+
+    if (hasTick) {
+      ++ticksDispatched_;
+      dispatchLastCycles_ =
+          static_cast<uint16_t>(port::cycles16() - passStart - taskCyclesThisPass_);
+      if (dispatchLastCycles_ > dispatchMaxCycles_) {
+        dispatchMaxCycles_ = dispatchLastCycles_;
+      }
+      dispatchTotalCycles_ += dispatchLastCycles_;
+      // The watchdog is fed only after kWatchdogCleanPasses tick passes in a row in which
+      // every released task completed before its next release. A hung task, or misses that
+      // recur for the watchdog timeout, reset the MCU.
+      if (missedThisPass_) {
+        cleanPasses_ = 0;
+      } else if (cleanPasses_ < kWatchdogCleanPasses) {
+        ++cleanPasses_;
+      }
+      if (cleanPasses_ == kWatchdogCleanPasses) {
+        port::watchdogFeed();
+      } else {
+        saturatingIncrement(watchdogWithheld_);
+      }
+      isPassBusy_ = false;
     }
   }
 }

@@ -118,7 +118,6 @@ class SchedulerCore {
  private:
   void runTask(const TaskSpec& spec, TaskRuntime& rt, uint32_t releaseTick, bool isPeriodicRelease);
   void releaseAndRun(uint32_t releaseTick, bool hasTick, uint16_t events, uint16_t& taskRuns);
-  bool hasPendingWork() const;
 
   const TaskSpec* specs_;
   TaskRuntime* runtime_;
@@ -128,7 +127,9 @@ class SchedulerCore {
   uint8_t count_;
   void* context_;
 
-  volatile uint16_t eventMask_ = 0;   // bit i: task i signalled
+  volatile uint16_t eventMask_ = 0;  // bit i: task i signalled
+  // A tick or a signal since dispatch() last looked: the run loop's one test per wake-up.
+  volatile bool isWorkPending_ = false;
   uint16_t releasedThisPass_ = 0;     // bit i: task i released by the pass in progress
   volatile bool isPassBusy_ = false;  // a tick pass is in progress
   // Ticks that arrived during the current pass (one byte: read atomically without a lock).
@@ -142,10 +143,10 @@ class SchedulerCore {
   uint32_t earliestRelease_ = 0;
   uint16_t watchdogWithheld_ = 0;
   uint8_t cleanPasses_ = kWatchdogCleanPasses;  // passes without a miss since the last miss
-  uint32_t dispatchLastCycles_ = 0;
-  uint32_t dispatchMaxCycles_ = 0;
+  uint16_t dispatchLastCycles_ = 0;
+  uint16_t dispatchMaxCycles_ = 0;
   uint32_t dispatchTotalCycles_ = 0;
-  uint32_t taskCyclesThisPass_ = 0;
+  uint16_t taskCyclesThisPass_ = 0;  // modulo 2^16 (see dispatch())
   uint32_t idleTotalCycles_ = 0;
   bool missedThisPass_ = false;
   bool isPassLate_ = false;  // the pass serves a tick older than the latest (catch-up)
