@@ -11,10 +11,21 @@ namespace common {
 namespace {
 constexpr uint32_t kCyclesPerUs = kernel::port::kCyclesPerSecond / 1000000UL;
 
-// " key=12.3" from tenths of a percent.
+// " key=12.3" from tenths of a percent: the digits with a point before the last one (no
+// division: a 16-bit one is ~200 cycles on the AVR, and a cpu line has ten).
 void appendTenthsField(TextBuffer& out, kernel::FlashString key, uint16_t tenths) {
-  out.append(' ').append(key).append('=').appendUnsigned(tenths / 10U);
-  out.append('.').append(static_cast<char>('0' + tenths % 10U));
+  char storage[8];
+  TextBuffer digits(storage, sizeof storage);
+  digits.appendUnsigned(tenths);
+  const uint8_t last = static_cast<uint8_t>(digits.length() - 1U);
+  out.append(' ').append(key).append('=');
+  if (last == 0) {
+    out.append('0');
+  }
+  for (uint8_t i = 0; i < last; ++i) {
+    out.append(storage[i]);
+  }
+  out.append('.').append(storage[last]);
 }
 
 }  // namespace

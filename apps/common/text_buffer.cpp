@@ -10,6 +10,20 @@ namespace {
 const uint32_t kPowersOfTen[] PN_PROGMEM = {
     1000000000UL, 100000000UL, 10000000UL, 1000000UL, 100000UL, 10000UL, 1000UL, 100UL, 10UL, 1UL};
 
+// The digit of `power` (1000, 100 or 10) in `value`, which is left with the rest; a leading zero
+// is left out.
+__attribute__((always_inline)) inline void appendDigitOf(uint16_t& value, uint16_t power,
+                                                         char* digits, uint8_t& count) {
+  char digit = '0';
+  while (value >= power) {
+    value = static_cast<uint16_t>(value - power);
+    ++digit;
+  }
+  if (digit != '0' || count != 0) {
+    digits[count++] = digit;
+  }
+}
+
 }  // namespace
 
 TextBuffer::TextBuffer(char* storage, uint8_t capacity) : storage_(storage), capacity_(capacity) {
@@ -66,21 +80,32 @@ TextBuffer& TextBuffer::append(kernel::FlashString text) {
 }
 
 // Repeated subtraction of powers of ten: a 32-bit division costs ~600 cycles per digit on the
-// AVR, this at most ~90 short iterations for a whole number.
+// AVR. Below 10,000 (most fields of the status lines) in 16 bits: the 32-bit powers and compares
+// made a number ~630 cycles.
 TextBuffer& TextBuffer::appendUnsigned(uint32_t value) {
   char digits[11];
   uint8_t count = 0;
-  for (const uint32_t& entry : kPowersOfTen) {
-    const uint32_t power = kernel::progmemRead(&entry);
-    char digit = '0';
-    while (value >= power) {
-      value -= power;
-      ++digit;
-    }
-    if (digit != '0' || count != 0 || power == 1U) {
-      digits[count++] = digit;
+  if (value >= 10000U) {
+    for (const uint32_t& entry : kPowersOfTen) {
+      const uint32_t power = kernel::progmemRead(&entry);
+      if (power < 10000U) {
+        break;
+      }
+      char digit = '0';
+      while (value >= power) {
+        value -= power;
+        ++digit;
+      }
+      if (digit != '0' || count != 0) {
+        digits[count++] = digit;
+      }
     }
   }
+  uint16_t low = static_cast<uint16_t>(value);  // < 10,000 from here
+  appendDigitOf(low, 1000U, digits, count);
+  appendDigitOf(low, 100U, digits, count);
+  appendDigitOf(low, 10U, digits, count);
+  digits[count++] = static_cast<char>('0' + low);
   digits[count] = '\0';
   return append(digits);
 }

@@ -10,13 +10,23 @@
 namespace {
 
 TEST(TextBufferTest, FormatsUnsignedNumbersOverTheWholeRange) {
-  const uint32_t values[] = {0, 1, 9, 10, 99, 100, 1000, 65535, 65536, 1000000000, 4294967295U};
+  const uint32_t values[] = {0,      1,      9,          10,          99,         100,   1000,
+                             9999,   10000,  10001,      65535,       65536,      99999, 100000,
+                             100009, 999999, 1000000000, 4000000000U, 4294967295U};
   for (uint32_t v : values) {
     char storage[16];
     common::TextBuffer text(storage, sizeof storage);
     text.appendUnsigned(v);
     EXPECT_EQ(std::string(text.text()), std::to_string(v));
     EXPECT_FALSE(text.hasOverflowed());
+  }
+  // Every digit pattern around the 16-bit path's boundary at 10,000, and a stride through the
+  // rest of the range.
+  for (uint64_t v = 0; v <= UINT32_MAX; v += v < 200000 ? 1 : 982451653) {
+    char storage[16];
+    common::TextBuffer text(storage, sizeof storage);
+    text.appendUnsigned(static_cast<uint32_t>(v));
+    ASSERT_EQ(std::string(text.text()), std::to_string(v));
   }
 }
 
