@@ -5,7 +5,7 @@
 namespace drivers {
 
 void QuadratureDecoder::reset(bool channelA, bool channelB) {
-  state_ = static_cast<uint8_t>((channelA ? 2U : 0U) | (channelB ? 1U : 0U));
+  position_ = cyclePosition(channelA, channelB);
 }
 
 }  // namespace drivers

@@ -17,11 +17,12 @@ class QuadratureDecoder {
   /// Feeds the channel levels after an edge. ISR context. Inline so that the ISR calls no
   /// function and saves only the registers it uses.
   __attribute__((always_inline)) void onEdge(bool channelA, bool channelB) {
-    const uint8_t next = static_cast<uint8_t>((channelA ? 2U : 0U) | (channelB ? 1U : 0U));
     // Steps between positions on the Gray cycle 00 -> 10 -> 11 -> 01 (A leading B): 1 is a
-    // forward edge, 3 a backward one, 2 a jump over a lost edge, 0 no change.
-    const uint8_t steps = static_cast<uint8_t>((cyclePosition(next) - cyclePosition(state_)) & 3U);
-    state_ = next;
+    // forward edge, 3 a backward one, 2 a jump over a lost edge, 0 no change. The position is
+    // kept, not the levels: one conversion per edge.
+    const uint8_t next = cyclePosition(channelA, channelB);
+    const uint8_t steps = static_cast<uint8_t>((next - position_) & 3U);
+    position_ = next;
     if (steps == 1) {
       ++count_;
     } else if (steps == 3) {
@@ -39,16 +40,15 @@ class QuadratureDecoder {
   uint16_t invalidTransitions() const { return invalid_; }
 
  private:
-  /// Position 0..3 of a state (A << 1) | B on the forward cycle 00, 10, 11, 01.
-  __attribute__((always_inline)) static uint8_t cyclePosition(uint8_t state) {
-    // Gray-to-binary of (B << 1) | A: 00 -> 0, 10 -> 1, 11 -> 2, 01 -> 3.
-    const uint8_t gray = static_cast<uint8_t>(((state & 1U) << 1) | (state >> 1));
-    return static_cast<uint8_t>(gray ^ (gray >> 1));
+  /// Position 0..3 of the levels (A, B) on the forward cycle 00, 10, 11, 01: the Gray code
+  /// (B, A) to binary, that is (B << 1) | (A xor B).
+  __attribute__((always_inline)) static uint8_t cyclePosition(bool channelA, bool channelB) {
+    return static_cast<uint8_t>((channelB ? 2U : 0U) | (channelA != channelB ? 1U : 0U));
   }
 
   int32_t count_ = 0;
   uint16_t invalid_ = 0;
-  uint8_t state_ = 0;  // (A << 1) | B
+  uint8_t position_ = 0;  // of the latest levels on the forward cycle
 };
 
 /// Wheel speeds of `kWheels` encoders sampled together, from two count samples each: counts per
