@@ -85,4 +85,22 @@ inline void progmemCopy(void* destination, const void* source, uint16_t size) {
 #endif
 }
 
+/// A copy in RAM of a PN_PROGMEM object of a trivially copyable type (a tuning struct with
+/// default member initializers, made constexpr into flash). The copy is not constructed first:
+/// a defaulted T would be built from an initializer image the compiler keeps in SRAM, the very
+/// cost the flash copy avoids.
+template <typename T>
+T progmemObject(const T& object) {
+#if defined(__AVR__)
+  union Storage {
+    Storage() {}
+    T value;
+  } storage;
+  memcpy_P(&storage.value, &object, sizeof(T));
+  return storage.value;
+#else
+  return object;
+#endif
+}
+
 }  // namespace kernel

@@ -73,12 +73,14 @@ uint8_t splitWords(char* line, const char** words, uint8_t capacity) {
   }
 }
 
-bool isSameText(const char* a, const char* b) {
-  while (*a != '\0' && *a == *b) {
+bool isSameText(const char* a, kernel::FlashString b) {
+  const char* cursor = b.address;
+  char expected = kernel::progmemRead(cursor);
+  while (*a != '\0' && *a == expected) {
     ++a;
-    ++b;
+    expected = kernel::progmemRead(++cursor);
   }
-  return *a == *b;
+  return *a == expected;
 }
 
 // Digits accumulate in an integer (7 digits fit a float's 24-bit mantissa exactly), the point

@@ -53,8 +53,8 @@ uint8_t splitWords(char* line, const char** words, uint8_t capacity);
 /// and `usage`, the commands' common answer to a wrong number of words.
 bool expectWords(uint8_t count, uint8_t wanted, kernel::FlashString usage, TextBuffer& reply);
 
-/// True if `a` and `b` are the same text.
-bool isSameText(const char* a, const char* b);
+/// True if `a` is the same text as the word `b` (kept in flash: PN_FLASH_STRING("map")).
+bool isSameText(const char* a, kernel::FlashString b);
 
 /// Parses a decimal number: optional sign, digits, optional '.' and digits (at least one digit,
 /// at most 7 in all, no exponent). False, leaving `value` unchanged, on anything else.

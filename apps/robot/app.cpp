@@ -55,9 +55,13 @@ bool loadDeploymentKey(Storage& storage, session::Key& key) {
 }
 
 // The observer checks samples against the ranges the IMU is configured with.
+// The controller's defaults in flash: built in place, they were a 132-byte initializer image in
+// SRAM (docs/analyze.md, "Memory").
+constexpr MotionControllerConfig kControllerDefaults PN_PROGMEM{};
+
 MotionControllerConfig controllerConfig() {
   const drivers::mpu6050::Configuration& imuConfig = drivers::mpu6050::kControlLoopConfiguration;
-  MotionControllerConfig config;
+  MotionControllerConfig config = kernel::progmemObject(kControllerDefaults);
   config.observer.accelRangeMps2 =
       drivers::mpu6050::accelMps2PerLsb(imuConfig.accelRange) * 32768.0f;
   config.observer.gyroRangeRadPerS =

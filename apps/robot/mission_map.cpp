@@ -346,8 +346,8 @@ kernel::FlashString imageErrorName(ImageError error) {
 MapAction runMapCommand(char* line, MissionMap& edit, common::TextBuffer& reply) {
   const char* words[kMaxWords];
   const uint8_t count = common::splitWords(line, words, kMaxWords);
-  if (count == 0 || count > kMaxWords || !common::isSameText(words[0], "map")) {
-    if (count > kMaxWords && common::isSameText(words[0], "map")) {
+  if (count == 0 || count > kMaxWords || !common::isSameText(words[0], PN_FLASH_STRING("map"))) {
+    if (count > kMaxWords && common::isSameText(words[0], PN_FLASH_STRING("map"))) {
       appendError(reply, PN_FLASH_STRING("too many words"));
     }
     return MapAction::None;
@@ -358,31 +358,33 @@ MapAction runMapCommand(char* line, MissionMap& edit, common::TextBuffer& reply)
     return MapAction::None;
   }
   const char* verb = words[1];
-  if (common::isSameText(verb, "clear") && count == 2) {
+  if (common::isSameText(verb, PN_FLASH_STRING("clear")) && count == 2) {
     edit.count = 0;
     reply.append(PN_FLASH_STRING("ok map nodes=0"));
     return MapAction::Edited;
   }
-  if (common::isSameText(verb, "default") && count == 2) {
+  if (common::isSameText(verb, PN_FLASH_STRING("default")) && count == 2) {
     defaultMissionMap(edit);
     reply.append(PN_FLASH_STRING("ok map default nodes=")).appendUnsigned(edit.count);
     return MapAction::Default;
   }
-  if ((common::isSameText(verb, "apply") || common::isSameText(verb, "save")) && count == 2) {
+  if ((common::isSameText(verb, PN_FLASH_STRING("apply")) ||
+       common::isSameText(verb, PN_FLASH_STRING("save"))) &&
+      count == 2) {
     const MapError error = checkMap(edit);
     if (error != MapError::None) {
       appendError(reply, PN_FLASH_STRING("map: "));
       reply.append(mapErrorName(error));
       return MapAction::None;
     }
-    const bool save = common::isSameText(verb, "save");
+    const bool save = common::isSameText(verb, PN_FLASH_STRING("save"));
     reply
         .append(save ? PN_FLASH_STRING("ok map saved nodes=")
                      : PN_FLASH_STRING("ok map applied nodes="))
         .appendUnsigned(edit.count);
     return save ? MapAction::Save : MapAction::Apply;
   }
-  if (!common::isSameText(verb, "add")) {
+  if (!common::isSameText(verb, PN_FLASH_STRING("add"))) {
     appendError(reply, PN_FLASH_STRING("usage: map [clear|default|apply|save|add ...]"));
     return MapAction::None;
   }

@@ -35,14 +35,17 @@ bool parseInRange(const char* word, float min, float max, kernel::FlashString wh
                   common::TextBuffer& reply, float& value) {
   float parsed = 0.0f;
   if (!common::parseDecimal(word, parsed)) {
-    reply.append(PN_FLASH_STRING("error: ")).append(what).append(" '").append(word);
+    reply.append(PN_FLASH_STRING("error: "))
+        .append(what)
+        .append(PN_FLASH_STRING(" '"))
+        .append(word);
     reply.append(PN_FLASH_STRING("' is not a number"));
     return false;
   }
   if (parsed < min || parsed > max) {
     reply.append(PN_FLASH_STRING("error: ")).append(what).append(' ').append(word);
     reply.append(PN_FLASH_STRING(" is outside "));
-    reply.appendDecimal(min, 1).append("..").appendDecimal(max, 1);
+    reply.appendDecimal(min, 1).append(PN_FLASH_STRING("..")).appendDecimal(max, 1);
     return false;
   }
   value = parsed;
@@ -55,7 +58,7 @@ bool runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometr
                        common::TextBuffer& reply) {
   const char* words[kMaxWords] = {};
   const uint8_t count = common::splitWords(line, words, kMaxWords);
-  if (count == 0 || !common::isSameText(words[0], "motion")) {
+  if (count == 0 || !common::isSameText(words[0], PN_FLASH_STRING("motion"))) {
     reply.append(PN_FLASH_STRING("error: unknown command '")).append(count == 0 ? "" : words[0]);
     reply.append(PN_FLASH_STRING("' (commands: motion track|hold|idle|turn)"));
     return false;
@@ -67,22 +70,22 @@ bool runConsoleCommand(char* line, MotionCommand& command, TurnGeometry& geometr
   const char* verb = words[1];
   MotionCommand next = {MotionPhase::Idle, 0.0f, 0.0f, 0.0f};
   TurnGeometry nextGeometry = geometry;
-  if (common::isSameText(verb, "track")) {
+  if (common::isSameText(verb, PN_FLASH_STRING("track"))) {
     if (!expectWords(count, 3, PN_FLASH_STRING("motion track <m/s>"), reply) ||
         !parseInRange(words[2], -1.5f, 1.5f, PN_FLASH_STRING("speed"), reply, next.speedMps)) {
       return false;
     }
     next.phase = MotionPhase::TrackSpeed;
-  } else if (common::isSameText(verb, "hold")) {
+  } else if (common::isSameText(verb, PN_FLASH_STRING("hold"))) {
     if (!expectWords(count, 2, PN_FLASH_STRING("motion hold"), reply)) {
       return false;
     }
     next.phase = MotionPhase::HoldStill;
-  } else if (common::isSameText(verb, "idle")) {
+  } else if (common::isSameText(verb, PN_FLASH_STRING("idle"))) {
     if (!expectWords(count, 2, PN_FLASH_STRING("motion idle"), reply)) {
       return false;
     }
-  } else if (common::isSameText(verb, "turn")) {
+  } else if (common::isSameText(verb, PN_FLASH_STRING("turn"))) {
     // The fitting's geometry is part of a turn: one run on the previous fitting's would be a
     // silent mistake (docs/control.md, "Turn generator").
     float angleDeg = 0.0f;

@@ -252,3 +252,36 @@ def test_the_base_names_that_join_su_lines_and_symbols():
     }
     for text, key in cases.items():
         assert analyze.base_name(text) == key, text
+
+
+def test_constants_in_sram_count_a_merged_string_pool_once(tmp_path):
+    """The link map prints the pool's size again for every merged string section after the
+    first (its strings went into the first one's pool): counted from the map alone, the robot's
+    constants came to more than its whole .data."""
+    analyze = _load_analyze_module()
+    map_text = """
+.data           0x0000000000800200       0x40 load address 0x0000000000001000
+ .rodata.str1.1
+                0x0000000000800200       0x20 app.cpp.obj
+ .rodata.str1.1
+                0x0000000000800220       0x20 console.cpp.obj
+                                          0x1 (size before relaxing)
+ .rodata.kTable
+                0x0000000000800220       0x10 app.cpp.obj
+ .data          0x0000000000800230        0x8 board.cpp.obj
+ .rodata.CSWTCH.5
+                0x0000000000800238        0x8 wire.cpp.obj
+
+.bss            0x0000000000800240       0x10
+"""
+    map_path = tmp_path / "image.map"
+    map_path.write_text(map_text)
+
+    class NoSections:
+        def section(self, name):
+            return None
+
+    constants = analyze.memory(NoSections(), map_path)["constants"]
+    assert sorted(constants) == sorted([(".rodata.str1.1", 0x20, "app.cpp.obj"),
+                                        (".rodata.kTable", 0x10, "app.cpp.obj"),
+                                        (".rodata.CSWTCH.5", 0x8, "wire.cpp.obj")])
