@@ -19,6 +19,7 @@ volatile uint8_t pnHilLastLineError = 0;
 volatile uint16_t pnHilBadLines = 0;
 volatile uint16_t pnHilUartErrors = 0;
 volatile uint32_t pnHilSteps = 0;
+volatile uint16_t pnHilLateGates = 0;  // gate openings put off by a compare B that came late
 }
 
 namespace board {
@@ -33,7 +34,9 @@ constexpr float kBatteryDividerRatio = 0.25f;  // 30 k / 10 k, apps/robot/sensor
 constexpr uint16_t kStatusPeriodTicks = 100;
 constexpr uint8_t kPendingFrames = 16;  // frames of one step, applied at its TimeSync
 constexpr uint8_t kTickCompare = 249;   // the kernel's Timer0 TOP (1 ms at clk/64)
-constexpr uint8_t kTimer0Clock = _BV(CS01) | _BV(CS00);
+/// Timer0's compare B, the lock-step gate: 8 counts (512 cycles) before the tick compare, time
+/// enough for the gate's ISR to clear the tick's stale flag before the tick's own match comes.
+constexpr uint8_t kGateCompare = kTickCompare - 8;
 /// The link watchdog: Timer2 (clk/1024, an overflow every 16.384 ms of the MCU's own time)
 /// feeds the hardware watchdog while a TimeSync came within this many overflows (~1 s); after
 /// that the kernel's watchdog (250 ms) resets the MCU, and a reset leaves the motors off.
@@ -41,6 +44,10 @@ constexpr uint8_t kLinkLossOverflows = 61;
 
 avr::InterruptHook radioHook = {&avr::InterruptHook::ignore, nullptr};
 avr::InterruptHook imuHook = {&avr::InterruptHook::ignore, nullptr};
+
+/// Where the lock-step gate is: waiting for the rig's TimeSync, armed by one (the kernel's tick
+/// runs from the next compare B on), or running the step's ticks.
+enum class StepState : uint8_t { Waiting, Armed, Running };
 
 // Everything the link touches runs in the UART and Timer0 ISRs, with interrupts off.
 struct Link {
@@ -50,10 +57,11 @@ struct Link {
   uint8_t pendingCount = 0;
   uint16_t pendingDropped = 0;
   // Sources.
-  drivers::mpu6050::ImuSample imu = {{0.0f, 0.0f, 9.81f}, {0.0f, 0.0f, 0.0f}, 25.0f};
+  drivers::mpu6050::ImuSample imuIn = {{0.0f, 0.0f, 9.81f}, {0.0f, 0.0f, 0.0f}, 25.0f};
+  drivers::mpu6050::ImuSample imu = imuIn;  // the "chip's" latest sample, taken from imuIn
   bool hasImu = false;
-  bool isImuNew = false;      // a pair arrived in this step: the data-ready hook is due
-  bool isImuUntaken = false;  // a pair arrived since the app last took one
+  uint8_t ticksSinceImuSample = 0;
+  bool isImuUntaken = false;  // a sample was taken since the app last read one
   int16_t encoderLast[3] = {0, 0, 0};
   int32_t encoderCount[3] = {0, 0, 0};
   bool hasEncoders = false;
@@ -62,11 +70,13 @@ struct Link {
   kernel::SpscRing<protocol::ControlCommand, 4> commands;
   uint16_t commandsDropped = 0;
   // Lock-step.
-  bool hasStarted = false;      // a TimeSync came: from now on only TimeSyncs feed the watchdog
-  bool hasPendingSync = false;  // a TimeSync that came before the kernel started its tick
-  protocol::TimeSync pendingSync = {0, 0, 0, 0};
+  bool hasStarted = false;  // a TimeSync came: from now on only TimeSyncs feed the watchdog
+  StepState step = StepState::Waiting;
   uint32_t stepStartMs = 0;
-  uint16_t ticksLeft = 0;  // ticks still to run in this step
+  uint16_t ticksLeft = 0;  // ticks still to run in this step (or to run once the gate opens)
+  uint16_t stepTicks = 0;  // the step's stepMs
+  uint16_t worldMs = 0;    // milliseconds of the rig's world so far (TimeSyncs), saturating
+  uint32_t cycles = 0;     // cycles() at the next gate opening: 16,000 per tick run
   uint16_t ticksSinceStatus = 0;
   uint8_t framesThisStep = 0;
   uint16_t consoleDropped = 0;
@@ -95,19 +105,17 @@ void sendFrame(const protocol::Frame& frame) {
 }
 
 void applyImuAccel(const protocol::ImuAccel& m) {
-  link.imu.accelMps2[0] = static_cast<float>(m.accelXMg) * (0.001f * kGravityMps2);
-  link.imu.accelMps2[1] = static_cast<float>(m.accelYMg) * (0.001f * kGravityMps2);
-  link.imu.accelMps2[2] = static_cast<float>(m.accelZMg) * (0.001f * kGravityMps2);
-  link.imu.temperatureDegC = static_cast<float>(m.dieTemperatureDegC);
+  link.imuIn.accelMps2[0] = static_cast<float>(m.accelXMg) * (0.001f * kGravityMps2);
+  link.imuIn.accelMps2[1] = static_cast<float>(m.accelYMg) * (0.001f * kGravityMps2);
+  link.imuIn.accelMps2[2] = static_cast<float>(m.accelZMg) * (0.001f * kGravityMps2);
+  link.imuIn.temperatureDegC = static_cast<float>(m.dieTemperatureDegC);
 }
 
 void applyImuGyro(const protocol::ImuGyro& m) {
-  link.imu.gyroRadPerS[0] = static_cast<float>(m.gyroXCdps) * kRadPerCentidegree;
-  link.imu.gyroRadPerS[1] = static_cast<float>(m.gyroYCdps) * kRadPerCentidegree;
-  link.imu.gyroRadPerS[2] = static_cast<float>(m.gyroZCdps) * kRadPerCentidegree;
+  link.imuIn.gyroRadPerS[0] = static_cast<float>(m.gyroXCdps) * kRadPerCentidegree;
+  link.imuIn.gyroRadPerS[1] = static_cast<float>(m.gyroYCdps) * kRadPerCentidegree;
+  link.imuIn.gyroRadPerS[2] = static_cast<float>(m.gyroZCdps) * kRadPerCentidegree;
   link.hasImu = true;
-  link.isImuNew = true;
-  link.isImuUntaken = true;
 }
 
 void applyEncoders(const protocol::EncoderCounts& m) {
@@ -167,18 +175,13 @@ void apply(const protocol::Frame& frame) {
   }
 }
 
-// Starts the step of a TimeSync: the frames before it are applied, then the kernel's clocks
-// run for stepMs ticks: Timer1 (the cycle counter) and Timer0 (the tick) from one tick before
-// the compare, so the kernel sees whole ticks and cycles() advances 16,000 per tick.
-void startStep(const protocol::TimeSync& sync) {
+// Arms the step of a TimeSync: the frames before it are applied; the gate opens at Timer0's
+// next compare B (openGate).
+void armStep(const protocol::TimeSync& sync) {
   for (uint8_t i = 0; i < link.pendingCount; ++i) {
     apply(link.pending[i]);
   }
   link.pendingCount = 0;
-  if (link.isImuNew) {
-    link.isImuNew = false;
-    imuHook();
-  }
   link.hasStarted = true;
   wdt_reset();
   link.overflowsSinceSync = 0;  // the rig is there: Timer2 may feed the watchdog again
@@ -186,10 +189,72 @@ void startStep(const protocol::TimeSync& sync) {
   ++pnHilSteps;
   link.ticksLeft = sync.stepMs == 0 ? 1 : sync.stepMs;
   link.framesThisStep = 0;
-  TCNT0 = kTickCompare - 1;  // the tick compare at the next timer clock
-  TIFR0 = _BV(OCF0A) | _BV(OCF0B);
-  TCCR0B = kTimer0Clock;
+  link.step = StepState::Armed;
+  const uint32_t worldMs = static_cast<uint32_t>(link.worldMs) + link.ticksLeft;
+  link.worldMs = static_cast<uint16_t>(worldMs > 0xFFFFU ? 0xFFFFU : worldMs);
+}
+
+// The MPU-6050 samples at the driver's rate (kControlLoopConfiguration: the 1-kHz gyro output
+// over 1 + SMPLRT_DIV, 200 Hz), not at every frame the rig sends (1 kHz): every that many ticks
+// the latest frames become a sample and its data-ready hook runs, as the native board's fake
+// chip does (boards/native/board.cpp, runDevices). Called once per tick, in the gate.
+constexpr uint8_t kImuSamplePeriodTicks =
+    1U + drivers::mpu6050::kControlLoopConfiguration.sampleRateDivider;
+
+void sampleImu() {
+  if (!link.hasImu || ++link.ticksSinceImuSample < kImuSamplePeriodTicks) {
+    return;
+  }
+  link.ticksSinceImuSample = 0;
+  link.imu = link.imuIn;
+  link.isImuUntaken = true;
+  imuHook();  // the data-ready event: its task runs inside the tick, Timer1 counting
+}
+
+// Stops Timer1 where it runs free (from boot to the first gate opening), keeping its count.
+void holdCycleCounter() {
+  if (TCCR1B != 0) {
+    link.cycles = kernel::port::cycles();
+    TCCR1B = 0;
+    TIFR1 = _BV(TOV1);
+    kernel::port::detail::cycleCounterHigh = static_cast<uint16_t>(link.cycles >> 16);
+  }
+}
+
+// The gate opens at a compare B, 8 Timer0 counts (512 cycles) before the tick compare A: the
+// kernel's tick interrupt is let through (its flag, set at every compare while the gate was shut,
+// cleared first), and Timer1, the kernel's cycle counter, starts from where the last step left it.
+// Timer0 itself never stops: simavr 1.6 restarts a stopped timer from 0, loses a TCNT write made
+// while it is stopped, and schedules the compares after a TCNT write wrongly (docs/simavr.md),
+// so only Timer1's count is written, and only while it runs. Where this compare B came too
+// late (another ISR held it past the tick compare) the step stays armed for the next one and
+// the delay is counted: a tick of the step is never lost.
+void openGate() {
+  const uint8_t count = TCNT0;
+  if (count < kGateCompare || count >= kTickCompare) {
+    ++pnHilLateGates;
+    return;
+  }
+  TIFR0 = _BV(OCF0A);
+  TIMSK0 |= _BV(OCIE0A);
   TCCR1B = _BV(CS10);
+  TCNT1 = static_cast<uint16_t>(link.cycles);
+  kernel::port::detail::cycleCounterHigh = static_cast<uint16_t>(link.cycles >> 16);
+  TIFR1 = _BV(TOV1);
+  link.step = StepState::Running;
+  sampleImu();
+}
+
+// The gate shuts at the compare B that ends the step's last tick: the kernel's tick is held
+// back and Timer1 stops; cycles() has advanced exactly 16,000 a tick, whatever the rig's
+// round trip.
+void shutGate(uint16_t ticks) {
+  TCCR1B = 0;
+  TIMSK0 &= static_cast<uint8_t>(~_BV(OCIE0A));
+  TIFR1 = _BV(TOV1);  // an overflow at the very end is in link.cycles already
+  link.cycles += static_cast<uint32_t>(ticks) * kernel::port::kCyclesPerTick;
+  kernel::port::detail::cycleCounterHigh = static_cast<uint16_t>(link.cycles >> 16);
+  link.step = StepState::Waiting;
 }
 
 void onLine(slcan::LineKind kind) {
@@ -198,13 +263,8 @@ void onLine(slcan::LineKind kind) {
     if (frame.id == protocol::kTimeSyncId) {
       protocol::Message m;
       if (link.receiver.accept(frame, link.stepStartMs, m) == protocol::Error::None &&
-          m.kind == protocol::MessageKind::TimeSync && link.ticksLeft == 0) {
-        if ((TIMSK0 & _BV(OCIE0A)) == 0) {  // the kernel has not started its tick yet
-          link.pendingSync = m.timeSync;
-          link.hasPendingSync = true;
-        } else {
-          startStep(m.timeSync);
-        }
+          m.kind == protocol::MessageKind::TimeSync && link.step == StepState::Waiting) {
+        armStep(m.timeSync);
       }
       return;
     }
@@ -279,6 +339,43 @@ void endStep() {
 
 }  // namespace
 
+// ---- Boot ------------------------------------------------------------------------------------
+// The native board's boot takes world time: its host clock runs in lock-step from reset, and the
+// app's boot loop waits for the MPU-6050 driver's start-up one millisecond at a time (probe,
+// reset, the 100-ms reset wait, configuration and verification, the first sample: 115 ms with
+// its fake chip), so its kernel ticks from the rig's 115th millisecond on. Here the kernel's
+// clocks are the gate's, not the boot's; so that the firmware meets the same world at the same
+// tick (the gyro calibration that the first move waits for is a test of the body's swing in a
+// window of the kernel's time, docs/control.md), each call of the boot loop's Imu::update() is
+// one lock-step millisecond of the world (its TimeSync answered with the outputs, still off),
+// and the link-fed IMU reports Starting for the same 115 ms.
+namespace {
+constexpr uint16_t kImuStartupMs = 1 + 1 + 100 + 5 + 8;  // probe, reset, wait, configure, sample
+
+bool isKernelTicking() { return (TCCR0B & (_BV(CS02) | _BV(CS01) | _BV(CS00))) != 0; }
+}  // namespace
+
+void Imu::update() {
+  if (isKernelTicking()) {
+    return;
+  }
+  for (;;) {
+    cli();
+    if (link.step == StepState::Armed) {
+      break;
+    }
+    if (link.hasStarted && link.overflowsSinceSync >= kLinkLossOverflows) {
+      sei();  // the rig has gone: the boot goes on by itself (the watchdog resets the MCU)
+      return;
+    }
+    kernel::port::sleepUntilInterrupt();  // sei, sleep: the next TimeSync arms the step
+  }
+  link.ticksLeft = 0;
+  link.step = StepState::Waiting;
+  endStep();
+  sei();
+}
+
 bool Imu::takeSample(drivers::mpu6050::ImuSample& sample) {
   const uint8_t state = SREG;
   cli();
@@ -292,7 +389,8 @@ bool Imu::takeSample(drivers::mpu6050::ImuSample& sample) {
 }
 
 drivers::mpu6050::Health Imu::health() const {
-  return link.hasImu ? drivers::mpu6050::Health::Ok : drivers::mpu6050::Health::Starting;
+  return link.hasImu && link.worldMs >= kImuStartupMs ? drivers::mpu6050::Health::Ok
+                                                      : drivers::mpu6050::Health::Starting;
 }
 
 template <uint8_t Wheel>
@@ -346,9 +444,9 @@ void initialize(int, char**) {
   UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);
   UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
 
-  // The lock-step gate: Timer0's compare B, one count before the kernel's tick compare, ends
-  // each tick; Timer2 feeds the watchdog until the rig's first TimeSync.
-  OCR0B = kTickCompare - 1;
+  // The lock-step gate: Timer0's compare B, 8 counts before the kernel's tick compare, opens
+  // and ends the steps; Timer2 feeds the watchdog until the rig's first TimeSync.
+  OCR0B = kGateCompare;
   TIMSK0 |= _BV(OCIE0B);
   TCCR2A = 0;
   TCCR2B = _BV(CS22) | _BV(CS21) | _BV(CS20);  // clk/1024: overflow every 16.4 ms
@@ -395,21 +493,32 @@ ISR(USART0_UDRE_vect) {
   }
 }
 
-// One count before each kernel tick compare: the end of a tick of the step. The last one stops
-// the kernel's clocks until the next TimeSync and sends the step's frames.
+// 8 counts before each kernel tick compare (Timer0 runs from the kernel's startTick on, never
+// stopped): the end of a tick of a running step, or the moment an armed step's gate opens. The
+// last tick of a step shuts the gate until the next TimeSync and sends the step's frames.
 ISR(TIMER0_COMPB_vect) {
-  if (board::link.ticksLeft > 1) {
-    --board::link.ticksLeft;
-    return;
-  }
-  TCCR0B = 0;
-  TCCR1B = 0;
-  if (board::link.ticksLeft == 1) {
-    board::link.ticksLeft = 0;
-    board::endStep();
-  } else if (board::link.hasPendingSync) {  // the kernel's first tick: the rig is there already
-    board::link.hasPendingSync = false;
-    board::startStep(board::link.pendingSync);
+  using board::StepState;
+  switch (board::link.step) {
+    case StepState::Running:
+      if (board::link.ticksLeft > 1) {
+        --board::link.ticksLeft;
+        board::sampleImu();
+        return;
+      }
+      board::link.ticksLeft = 0;
+      board::shutGate(board::link.stepTicks);
+      board::endStep();
+      break;
+    case StepState::Armed:
+      board::holdCycleCounter();  // a TimeSync before the kernel's first tick
+      board::link.stepTicks = board::link.ticksLeft;
+      board::openGate();
+      break;
+    case StepState::Waiting:
+      // The kernel enables its tick interrupt when it starts; it stays shut until a TimeSync.
+      TIMSK0 &= static_cast<uint8_t>(~_BV(OCIE0A));
+      board::holdCycleCounter();
+      break;
   }
 }
 

@@ -44,11 +44,15 @@ void enableRadioInterrupt();
 
 // ---- The IMU, fed by the rig's ImuAccel/ImuGyro frames --------------------------------------
 /// The MPU-6050 driver's interface (apps/robot/main.cpp uses it), over the latest sample pair the
-/// link received. Health is Ok from the first pair on.
+/// link received. Health is Starting for the driver's start-up time (kImuStartupMs of the rig's
+/// world), then Ok once a pair came.
 class Imu {
  public:
   void start() {}
-  void update() {}
+  /// Before the kernel ticks (the app's boot loop calls it once a millisecond): one millisecond
+  /// of the rig's world passes, as the native board's boot does (board.cpp, "Boot"); then
+  /// nothing.
+  void update();
   void notifyDataReady() {}
   bool takeSample(drivers::mpu6050::ImuSample& sample);
   drivers::mpu6050::Health health() const;

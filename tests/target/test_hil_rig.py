@@ -294,10 +294,12 @@ def test_several_scenarios_and_plots(tmp_path: Path) -> None:
 SIMAVR_IMAGE = BUILD / "robot_mega2560_hil" / "pipenav-robot-hil.elf"
 
 
-@pytest.mark.xfail(strict=True, reason="the AVR HIL image's control runs away in simavr "
-                   "(1.67 m/s for a 0.1 m/s set-point after 2 s): its time base under the "
-                   "lock-step gate is not right yet (docs/hil-rig.md, Status)")
 def test_simavr_follows_the_sil(tmp_path: Path) -> None:
+    """The AVR image in simavr drives table3-1 as the SIL does. Breaks when the HIL board's
+    lock-step gate gives the kernel a wrong time base (the wheel speeds divide by cycles(): a
+    frozen or restarted Timer1 made the robot run away at 1.67 m/s), or when its boot meets the
+    world at another tick than the native board's (the first move waits for a gyro calibration
+    over a window of kernel time: 0.65 s later, 6.6 cm short after 5 s). docs/hil-rig.md."""
     if not SIMAVR_IMAGE.exists():
         pytest.skip(f"{SIMAVR_IMAGE} is missing: cmake --preset robot_mega2560_hil && "
                     "cmake --build --preset robot_mega2560_hil")
@@ -306,11 +308,20 @@ def test_simavr_follows_the_sil(tmp_path: Path) -> None:
     # bias"), and the comparison means something only once the robot drives.
     subprocess.run([str(SIL), str(TABLE3_1), "--seconds", "5", "--json", str(sil_json),
                     "--console", os.devnull], check=True, capture_output=True, timeout=60)
-    sil = json.loads(sil_json.read_text())["ground_truth"]
+    sil_report = json.loads(sil_json.read_text())
+    sil = sil_report["ground_truth"]
     assert sil["speed_mps"] > 0.05, sil
     done, report = run_hil(tmp_path, "--target", "simavr", "--seconds", "5", timeout=300)
     assert done.returncode == 0, done.stderr
+    assert report["result"] == "pass", report["failures"]
     assert report["link"]["tick_acks"] == 5000
+    assert report["link"]["firmware_protocol_errors"] == 0
+    # The settle time counts from the command at 0 s and so includes the wait for the gyro
+    # calibration: a boot that meets the world at another tick passes it a half window (0.64 s)
+    # later or earlier.
+    settle_s = report["control"]["speed_settle_s"]
+    assert settle_s is not None, report["control"]
+    assert abs(settle_s - sil_report["control"]["speed_settle_s"]) <= 0.1, report["control"]
     truth = report["ground_truth"]
     # The AVR's float and the link-fed IMU (no fake-chip quantisation or noise) differ from
     # the native build's: allowed 0.02 m/s, 5 cm and 2 deg after 5 s.
