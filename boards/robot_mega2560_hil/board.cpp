@@ -84,16 +84,56 @@ struct Link {
 };
 Link link;
 
-// Transmit ring of UART0 (a step's frames are ~80 bytes).
-kernel::SpscRing<uint8_t, 128> txRing;
+// A byte ring between an ISR and one other context, inlined where it is used: an out-of-line
+// push or pop makes an ISR save every call-clobbered register (~70 cycles a byte at 1 Mbaud).
+template <uint8_t Capacity>
+struct ByteRing {
+  static_assert(Capacity >= 2 && Capacity <= 128 && (Capacity & (Capacity - 1)) == 0,
+                "capacity must be a power of two, 2..128");
+  uint8_t slots[Capacity];
+  volatile uint8_t head = 0;  // written by the producer only
+  volatile uint8_t tail = 0;  // written by the consumer only
 
-void startTransmit() { UCSR0B |= _BV(UDRIE0); }
-
-void sendBytes(const char* data, uint8_t length) {
-  for (uint8_t i = 0; i < length; ++i) {
-    txRing.push(static_cast<uint8_t>(data[i]));  // sized for a step: a full ring drops
+  __attribute__((always_inline)) bool push(uint8_t byte) {
+    const uint8_t at = head;
+    if (static_cast<uint8_t>(at - tail) == Capacity) {
+      return false;
+    }
+    slots[at & (Capacity - 1U)] = byte;
+    __asm__ __volatile__("" ::: "memory");  // the byte before the index that publishes it
+    head = static_cast<uint8_t>(at + 1U);
+    return true;
   }
-  startTransmit();
+  __attribute__((always_inline)) bool pop(uint8_t& byte) {
+    const uint8_t at = tail;
+    if (at == head) {
+      return false;
+    }
+    __asm__ __volatile__("" ::: "memory");
+    byte = slots[at & (Capacity - 1U)];
+    tail = static_cast<uint8_t>(at + 1U);
+    return true;
+  }
+};
+
+// Transmit ring of UART0 (a step's frames are ~80 bytes).
+ByteRing<128> txRing;
+
+// Receive ring of UART0: the RX ISR only stores the bytes; at a line's end it handles the lines
+// with interrupts enabled (handleLines), so the gate's compare B and the transmitter are never
+// held up by the parsing, decoding and float conversions of a step's frames (at 1 Mbaud a byte
+// comes every 160 cycles). Room for a step's batch and more.
+ByteRing<128> rxRing;
+volatile bool isRxLost = false;  // a byte came with the ring full: its line is spoilt
+bool isHandlingLines = false;    // handleLines() runs (touched with interrupts off)
+
+// Two producers (the line handling, the gate's ISR that preempts it): one at a time.
+void sendBytes(const char* data, uint8_t length) {
+  const uint8_t state = kernel::port::lockInterrupts();
+  for (uint8_t i = 0; i < length && txRing.push(static_cast<uint8_t>(data[i])); ++i) {
+  }  // sized for a step: a full ring drops the rest
+  UCSR0B |= _BV(UDRIE0);
+  kernel::port::restoreInterrupts(state);
 }
 
 void sendFrame(const protocol::Frame& frame) {
@@ -182,6 +222,7 @@ void armStep(const protocol::TimeSync& sync) {
     apply(link.pending[i]);
   }
   link.pendingCount = 0;
+  const uint8_t state = kernel::port::lockInterrupts();  // the gate's ISR reads what follows
   link.hasStarted = true;
   wdt_reset();
   link.overflowsSinceSync = 0;  // the rig is there: Timer2 may feed the watchdog again
@@ -192,6 +233,7 @@ void armStep(const protocol::TimeSync& sync) {
   link.step = StepState::Armed;
   const uint32_t worldMs = static_cast<uint32_t>(link.worldMs) + link.ticksLeft;
   link.worldMs = static_cast<uint16_t>(worldMs > 0xFFFFU ? 0xFFFFU : worldMs);
+  kernel::port::restoreInterrupts(state);
 }
 
 // The MPU-6050 samples at the driver's rate (kControlLoopConfiguration: the 1-kHz gyro output
@@ -277,6 +319,30 @@ void onLine(slcan::LineKind kind) {
   }
   char reply[8];
   sendBytes(reply, slcan::reply(kind, reply));
+}
+
+// The lines in the receive ring, byte by byte through the SLCAN parser. Called from the RX ISR
+// with interrupts off, never while it runs already; runs with them on and returns with them off
+// once the ring is empty. Out of line: the ISR then saves only the call-clobbered registers.
+__attribute__((noinline)) void handleLines() {
+  for (;;) {
+    uint8_t byte = 0;
+    const bool isLost = isRxLost;
+    if (isLost) {
+      isRxLost = false;
+    } else if (!rxRing.pop(byte)) {
+      isHandlingLines = false;
+      return;
+    }
+    sei();
+    const slcan::LineKind kind = link.parser.feed(isLost ? 0x00 : byte);  // 0: spoils the line
+    if (kind != slcan::LineKind::None) {
+      onLine(kind);
+      pnHilLastLineError = static_cast<uint8_t>(link.parser.lastError());
+      pnHilBadLines = link.parser.badLines();
+    }
+    cli();
+  }
 }
 
 int16_t dutyPermille(uint16_t counts, bool inA, bool inB) {
@@ -474,13 +540,17 @@ ISR(USART0_RX_vect) {
   const uint8_t byte = UDR0;
   if ((status & (_BV(FE0) | _BV(DOR0))) != 0) {
     ++pnHilUartErrors;
-    board::link.parser.feed(0x00);  // a lost or broken byte spoils its line: counted there
+    if (!board::rxRing.push(0x00)) {  // a lost or broken byte spoils its line: counted there
+      board::isRxLost = true;
+    }
   }
-  const hil::protocol::slcan::LineKind kind = board::link.parser.feed(byte);
-  if (kind != hil::protocol::slcan::LineKind::None) {
-    board::onLine(kind);
-    pnHilLastLineError = static_cast<uint8_t>(board::link.parser.lastError());
-    pnHilBadLines = board::link.parser.badLines();
+  if (!board::rxRing.push(byte)) {
+    ++pnHilUartErrors;
+    board::isRxLost = true;
+  }
+  if (byte == '\r' && !board::isHandlingLines) {
+    board::isHandlingLines = true;
+    board::handleLines();
   }
 }
 

@@ -12,7 +12,17 @@ namespace {
 
 // Little-endian bit fields: bit b of the frame is bit (b % 8) of byte (b / 8), and a field's
 // least significant bit sits at its start bit (Vector's Intel order, "@1" in a .dbc).
+// Most fields are whole bytes at byte boundaries: those go byte by byte (on the AVR a 32-bit
+// shift by a variable count is a loop of single-bit shifts, ~10 times the cost of the rest).
 void putBits(uint8_t* data, uint8_t startBit, uint8_t bitLength, uint32_t raw) {
+  if (((startBit | bitLength) & 7u) == 0) {
+    uint8_t* byte = data + (startBit >> 3);
+    for (uint8_t n = static_cast<uint8_t>(bitLength >> 3); n > 0; --n) {
+      *byte++ = static_cast<uint8_t>(raw);
+      raw >>= 8;
+    }
+    return;
+  }
   uint8_t bit = startBit;
   uint8_t left = bitLength;
   while (left > 0) {
@@ -35,6 +45,13 @@ uint32_t getBits(const uint8_t* data, uint8_t startBit, uint8_t bitLength, bool 
   uint32_t raw = 0;
   uint8_t bit = startBit;
   uint8_t got = 0;
+  if (((startBit | bitLength) & 7u) == 0) {
+    const uint8_t* byte = data + (startBit >> 3) + (bitLength >> 3);
+    for (uint8_t n = static_cast<uint8_t>(bitLength >> 3); n > 0; --n) {
+      raw = (raw << 8) | *--byte;
+    }
+    got = bitLength;
+  }
   while (got < bitLength) {
     const uint8_t index = static_cast<uint8_t>(bit >> 3);
     const uint8_t shift = static_cast<uint8_t>(bit & 7u);

@@ -9,8 +9,8 @@ namespace {
 
 constexpr char kHexDigits[] = "0123456789ABCDEF";
 
-// -1 when `c` is not a hex digit (either case).
-int8_t hexValue(char c) {
+// -1 when `c` is not a hex digit (either case). Inlined: two calls a data byte otherwise.
+__attribute__((always_inline)) inline int8_t hexValue(char c) {
   if (c >= '0' && c <= '9') {
     return static_cast<int8_t>(c - '0');
   }
@@ -97,8 +97,15 @@ LineKind Parser::finishLine() {
       if (argChars != 4 + 2 * dlc) {
         return bad(LineError::WrongLength);
       }
-      if (!allHex(args + 4, static_cast<uint8_t>(2 * dlc))) {
-        return bad(LineError::NotHexDigit);
+      // The data bytes checked and converted in one pass (the AVR link parses every line).
+      uint8_t data[kMaxDataBytes] = {0, 0, 0, 0, 0, 0, 0, 0};
+      for (uint8_t i = 0; i < dlc; ++i) {
+        const int8_t high = hexValue(args[4 + 2 * i]);
+        const int8_t low = hexValue(args[5 + 2 * i]);
+        if (high < 0 || low < 0) {
+          return bad(LineError::NotHexDigit);
+        }
+        data[i] = static_cast<uint8_t>((high << 4) | low);
       }
       if (!isOpen_) {
         return bad(LineError::Closed);
@@ -106,10 +113,7 @@ LineKind Parser::finishLine() {
       frame_.id = id;
       frame_.dlc = dlc;
       for (uint8_t i = 0; i < kMaxDataBytes; ++i) {
-        frame_.data[i] =
-            i < dlc
-                ? static_cast<uint8_t>((hexValue(args[4 + 2 * i]) << 4) | hexValue(args[5 + 2 * i]))
-                : 0;
+        frame_.data[i] = data[i];
       }
       ++frames_;
       return LineKind::Frame;

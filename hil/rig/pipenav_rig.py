@@ -299,14 +299,19 @@ class NativeSocketcanTarget(ProcessTarget):
 
 class SimavrTarget(ProcessTarget):
     """The AVR HIL image (robot_mega2560_hil preset) in the project's simavr runner, UART0 on a
-    pty the runner makes; python-can slcan at the image's 1 Mbaud."""
+    pty the runner makes; python-can slcan at the image's 1 Mbaud. With `profile` the runner
+    also profiles where the AVR's cycles go (per-instruction work: slower); after stop(),
+    link_cost() gives the link's share per lock-step step."""
 
     name = "simavr"
     link_pattern = re.compile(r"uart0-pty (\S+)")
+    #: The link's interrupt vectors (boards/robot_mega2560_hil/board.cpp); the line handling
+    #: runs inside USART0_RX with interrupts on, so the other two nest in it.
+    LINK_VECTORS = ("USART0_RX", "USART0_UDRE", "TIMER0_COMPB")
 
-    def __init__(self, profile_from_s: Optional[float] = None):
+    def __init__(self, profile: bool = False):
         super().__init__()
-        self.profile_from_s = profile_from_s
+        self.profile = profile
 
     def start(self, log_dir):
         for path, preset in ((SIMAVR_RUNNER, "host"), (SIMAVR_IMAGE, "robot_mega2560_hil")):
@@ -314,10 +319,40 @@ class SimavrTarget(ProcessTarget):
                 raise RigError(f"target simavr: {path} is missing: scripts/build {preset}")
         self.argv = [str(SIMAVR_RUNNER), str(SIMAVR_IMAGE), "--link-pty", "--seconds",
                      str(SIMAVR_LIMIT_S)]
-        if self.profile_from_s is not None:
-            self.argv += ["--profile-from", str(self.profile_from_s)]
+        if self.profile:
+            self.argv += ["--profile-from", "0", "--read", "pnHilSteps",
+                          "--read", "pnHilLateGates", "--read", "pnHilUartErrors",
+                          "--read", "pnHilBadLines"]
         pty = self.launch(log_dir)
         self.bus = FastSlcanBus(channel=pty, ttyBaudrate=1000000, sleep_after_open=0)
+
+    def link_cost(self) -> Optional[dict]:
+        """The link's AVR cycles per lock-step step, from the runner's profile (SIGTERM ends the
+        runner with its report): per vector (cycles counted to the innermost running one) the
+        entries and cycles per step, their sum, and the profile's summary line. None without
+        `profile` or when the runner gave no report."""
+        text = "\n".join(self.stderr_lines)
+        reads = dict(re.findall(r"^read (\w+)=(\d+)$", text, re.M))
+        span = re.search(r"^profile from_s=([\d.]+) to_s=([\d.]+) ", text, re.M)
+        steps = int(reads.get("pnHilSteps", 0))
+        if not self.profile or steps == 0 or span is None:
+            return None
+        cycles = (float(span.group(2)) - float(span.group(1))) * 16e6
+        cost: dict = {"steps": steps, "late_gates": int(reads.get("pnHilLateGates", 0)),
+                      "uart_errors": int(reads.get("pnHilUartErrors", 0)),
+                      "bad_lines": int(reads.get("pnHilBadLines", 0)), "isr": {}}
+        for match in re.finditer(r"^profile_isr vector=\d+ name=(\w+) pct=([\d.]+) "
+                                 r"per_s=([\d.]+) mean_cyc=([\d.]+)$", text, re.M):
+            name = match.group(1)
+            if name in self.LINK_VECTORS:
+                seconds = cycles / 16e6
+                cost["isr"][name] = {
+                    "cycles_per_step": float(match.group(2)) / 100.0 * cycles / steps,
+                    "runs_per_step": float(match.group(3)) * seconds / steps,
+                    "mean_cycles": float(match.group(4))}
+        cost["cycles_per_step"] = sum(v["cycles_per_step"] for v in cost["isr"].values())
+        cost["profile"] = next((l for l in self.stderr_lines if l.startswith("profile ")), None)
+        return cost
 
 
 class SerialTarget(Target):
@@ -355,13 +390,16 @@ def open_socketcan(iface: str, name: str) -> can.BusABC:
                        "(no vcan here? run under scripts/with-vcan)") from error
 
 
-def make_target(spec: str) -> Target:
+def make_target(spec: str, avr_profile: bool = False) -> Target:
+    """The target TARGET names; `avr_profile` (simavr only) times the AVR's link ISRs."""
+    if avr_profile and spec != "simavr":
+        raise ValueError("--avr-profile needs --target simavr")
     if spec == "native":
         return NativeTarget()
     if spec == "native-socketcan" or spec.startswith("native-socketcan:"):
         return NativeSocketcanTarget(spec.partition(":")[2] or "vcan0")
     if spec == "simavr":
-        return SimavrTarget()
+        return SimavrTarget(profile=avr_profile)
     if spec.startswith("serial:") and len(spec) > 7:
         device, _, baud = spec[7:].partition("@")
         return SerialTarget(device, int(baud) if baud else 1000000)

@@ -24,8 +24,10 @@
 //   --stack       at the end, the stack's depth: the painted high-water mark (the lowest byte
 //                 between _end and RAMEND that no longer holds boot.S's paint) and the lowest SP
 //                 seen after any instruction
-// Exit status: 0 the time limit was reached; 1 the firmware stopped (sleep with interrupts off)
-// or crashed; 2 bad arguments or an unreadable image.
+// SIGTERM ends the run where it is, with the same report (state=terminated, exit status 0): a
+// lock-step rig stops the runner that way and still gets --read, --profile-from and --time.
+// Exit status: 0 the time limit was reached (or SIGTERM); 1 the firmware stopped (sleep with
+// interrupts off) or crashed; 2 bad arguments or an unreadable image.
 #include <cxxabi.h>
 #include <fcntl.h>
 #include <gelf.h>
@@ -200,6 +202,9 @@ void onUartByte(avr_irq_t*, uint32_t value, void*) {
 
 void ignoreSigint(int) {}
 
+volatile std::sig_atomic_t isTerminated = 0;
+void onSigterm(int) { isTerminated = 1; }
+
 // UART0's model, for the fill of its receive FIFO: simavr sets DOR and drops a byte raised on
 // UART_IRQ_INPUT while the FIFO (uart_fifo, 64 entries, one kept free) is full, so the runner
 // hands bytes over only while there is room, and the FIFO drains at the baud rate as the
@@ -292,10 +297,14 @@ const char* vectorName(int vector) {
       return "PCINT0";
     case 11:
       return "PCINT2";
+    case 15:
+      return "TIMER2_OVF";
     case 20:
       return "TIMER1_OVF";
     case 21:
       return "TIMER0_COMPA";
+    case 22:
+      return "TIMER0_COMPB";
     case 25:
       return "USART0_RX";
     case 26:
@@ -663,7 +672,8 @@ int main(int argc, char** argv) {
   std::string linkPtyIn;
   std::size_t linkPtyInSent = 0;
   const auto linkWallStart = std::chrono::steady_clock::now();
-  while (avr->cycle < limit) {
+  std::signal(SIGTERM, &onSigterm);
+  while (avr->cycle < limit && isTerminated == 0) {
     if (linkPtyFd >= 0 && avr->cycle >= nextLinkPoll) {
       nextLinkPoll = avr->cycle + kLinkPollCycles;
       if (!linkPtyOut.empty()) {
@@ -800,11 +810,14 @@ int main(int argc, char** argv) {
   printLogRepeats();
   const char* stateName = state == cpu_Crashed ? "crashed"
                           : state == cpu_Done  ? "stopped"
+                          : isTerminated != 0  ? "terminated"
                                                : "limit";
   std::fprintf(stderr, "simavr cycles=%llu state=%s\n", static_cast<unsigned long long>(avr->cycle),
                stateName);
   if (uartOut != stdout) {
     std::fclose(uartOut);
   }
-  return avr->cycle >= limit ? 0 : 1;
+  return avr->cycle >= limit || (isTerminated != 0 && state != cpu_Done && state != cpu_Crashed)
+             ? 0
+             : 1;
 }
