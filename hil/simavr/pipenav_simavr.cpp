@@ -59,6 +59,7 @@ extern "C" {
 }
 
 #include "hil/simavr/mpu6050_model.hpp"
+#include "link/frames.hpp"
 
 namespace {
 
@@ -183,11 +184,33 @@ bool isLineStart = true;
 // UART's FIFO as it has room, every kLinkPollCycles of simulated time.
 int linkPtyFd = -1;
 std::string linkPtyOut;
+// Turns: from a TickAck line the firmware sent (its step is over) until the next byte from the
+// pty, and before the first one, the firmware waits for the rig: that sleep is paced to the
+// wall clock from the turn's start (a slow rig is silence to the firmware's link watchdog, as
+// on a bench). In the firmware's own turn (bytes crossing the UART, its tick, the lock-step
+// gate's wait) sleep may run up to kFirmwareTurnLeadS ahead of the wall clock, so a step goes
+// as fast as the host allows, but a firmware that never answers does not race through
+// simulated days.
+constexpr double kFirmwareTurnLeadS = 0.05;
+bool isRigsTurn = true;
+bool hasTurnBegun = true;   // the pacing's origin is to be taken
+std::string linkLineStart;  // the first characters of the output line being sent
 
 void onUartByte(avr_irq_t*, uint32_t value, void*) {
   const int byte = static_cast<int>(value & 0xFF);
   if (linkPtyFd >= 0) {
     linkPtyOut.push_back(static_cast<char>(byte));
+    if (byte == '\r') {
+      char tickAck[8];
+      std::snprintf(tickAck, sizeof tickAck, "t%03X", hil::protocol::kTickAckId);
+      if (linkLineStart == tickAck) {
+        isRigsTurn = true;
+        hasTurnBegun = true;
+      }
+      linkLineStart.clear();
+    } else if (linkLineStart.size() < 4) {
+      linkLineStart.push_back(static_cast<char>(byte));
+    }
     return;
   }
   if (stampLines && isLineStart && byte != '\n') {
@@ -671,7 +694,8 @@ int main(int argc, char** argv) {
   uint64_t nextLinkPoll = 0;
   std::string linkPtyIn;
   std::size_t linkPtyInSent = 0;
-  const auto linkWallStart = std::chrono::steady_clock::now();
+  auto turnWall = std::chrono::steady_clock::now();  // the turn began (wall clock, slept)
+  uint64_t turnSlept = 0;
   std::signal(SIGTERM, &onSigterm);
   while (avr->cycle < limit && isTerminated == 0) {
     if (linkPtyFd >= 0 && avr->cycle >= nextLinkPoll) {
@@ -687,16 +711,27 @@ int main(int argc, char** argv) {
         const ssize_t n = read(linkPtyFd, buffer, sizeof buffer);
         linkPtyIn.assign(buffer, n > 0 ? static_cast<std::size_t>(n) : 0U);
         linkPtyInSent = 0;
+        if (n > 0 && isRigsTurn) {
+          isRigsTurn = false;
+          hasTurnBegun = true;
+        }
       }
     }
-    // Sleep no faster than the wall clock: a firmware waiting for the rig (lock-step) sleeps
-    // from timer to timer, which simavr skips in no time, so a slow answer from the rig would
-    // look like seconds of silence to the firmware's link watchdog. Its running time is not
-    // paced (the simulation runs as fast as it can).
+    // In the rig's turn, sleep no faster than the wall clock: a firmware waiting for the rig
+    // (lock-step) sleeps from timer to timer, which simavr skips in no time, so a slow answer
+    // from the rig would look like seconds of silence to the firmware's link watchdog. Its
+    // running time is not paced (the simulation runs as fast as it can), and its sleep in its
+    // own turn only past kFirmwareTurnLeadS.
     if (linkPtyFd >= 0 && avr->state == cpu_Sleeping) {
-      const double wallS =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - linkWallStart).count();
-      if (static_cast<double>(sleptCycles) / 16e6 > wallS) {
+      const auto now = std::chrono::steady_clock::now();
+      if (hasTurnBegun) {
+        hasTurnBegun = false;
+        turnWall = now;
+        turnSlept = sleptCycles;
+      }
+      const double wallS = std::chrono::duration<double>(now - turnWall).count() +
+                           (isRigsTurn ? 0.0 : kFirmwareTurnLeadS);
+      if (static_cast<double>(sleptCycles - turnSlept) / 16e6 > wallS) {
         usleep(100);
         nextLinkPoll = 0;  // and look at the pty again right away
         continue;
