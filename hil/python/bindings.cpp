@@ -249,7 +249,9 @@ void bindWorldEnums(py::module_& m) {
       .value("WrongRna", sim::FaultKind::WrongRna)
       .value("RogueReplay", sim::FaultKind::RogueReplay)
       .value("RogueForge", sim::FaultKind::RogueForge)
-      .value("FlowSurge", sim::FaultKind::FlowSurge);
+      .value("FlowSurge", sim::FaultKind::FlowSurge)
+      .value("MotorStalled", sim::FaultKind::MotorStalled)
+      .value("MotorWeak", sim::FaultKind::MotorWeak);
 }
 
 // A fault from add_fault()'s arguments, checked as the scenario loader checks `faults:`.
@@ -299,6 +301,9 @@ sim::FaultSpec faultFromArguments(sim::FaultKind kind, std::optional<double> atS
       break;
     case sim::FaultKind::FlowSurge:
       finiteIn("value (flow factor)", value, 0.0, 10.0);
+      break;
+    case sim::FaultKind::MotorWeak:
+      finiteIn("value (torque factor)", value, 0.0, 1.0);
       break;
     case sim::FaultKind::RelayDown:
     case sim::FaultKind::WrongRna:
@@ -592,8 +597,9 @@ void bindWorld(py::module_& m) {
           "kind"_a, "at_s"_a = py::none(), "at_route_m"_a = py::none(), "duration_s"_a = py::none(),
           "wheel"_a = 0, "axis"_a = "z", "value"_a = 0.0,
           "Adds a fault (FaultKind) from at_s or from when the robot reaches at_route_m, for "
-          "duration_s (None: to the end); wheel for encoder faults, axis and value (deg/s) for "
-          "ImuBias, value in V for BatterySag, a probability for RadioLoss/RadioCorruption. "
+          "duration_s (None: to the end); wheel for encoder and motor faults, axis and value "
+          "(deg/s) for ImuBias, value in V for BatterySag, a probability for "
+          "RadioLoss/RadioCorruption, the torque factor 0..1 for MotorWeak. "
           "Returns its index. Bad values raise ValueError (IndexError for the wheel).")
       .def("is_fault_active", &World::isFaultActive, "index"_a,
            "True while fault `index` acts (the scenario's faults first).")

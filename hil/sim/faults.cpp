@@ -10,7 +10,9 @@ constexpr FaultKind kKinds[] = {
     FaultKind::ImuStuck,        FaultKind::ImuBias,    FaultKind::EncoderStuck,
     FaultKind::EncoderReversed, FaultKind::BatterySag, FaultKind::RadioLoss,
     FaultKind::RadioCorruption, FaultKind::RelayDown,  FaultKind::WrongRna,
-    FaultKind::RogueReplay,     FaultKind::RogueForge, FaultKind::FlowSurge};
+    FaultKind::RogueReplay,     FaultKind::RogueForge, FaultKind::FlowSurge,
+    FaultKind::MotorStalled,    FaultKind::MotorWeak,  FaultKind::WaterSensorOpen,
+    FaultKind::WaterSensorShort};
 
 }  // namespace
 
@@ -40,6 +42,14 @@ const char* toString(FaultKind kind) {
       return "rogueForge";
     case FaultKind::FlowSurge:
       return "flowSurge";
+    case FaultKind::MotorStalled:
+      return "motorStalled";
+    case FaultKind::MotorWeak:
+      return "motorWeak";
+    case FaultKind::WaterSensorOpen:
+      return "waterSensorOpen";
+    case FaultKind::WaterSensorShort:
+      return "waterSensorShort";
   }
   return "?";
 }

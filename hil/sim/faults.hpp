@@ -14,19 +14,23 @@ namespace hil::sim {
 /// to the firmware's device fakes (MPU-6050 registers, encoder edges, the battery ADC, the CC1200
 /// RX FIFOs of the robot and of the relay nodes), so the firmware's real drivers see it.
 enum class FaultKind {
-  ImuStuck,         ///< the IMU repeats the sample it gave when the fault began
-  ImuBias,          ///< `value` deg/s added to the gyro's `axis` (0 x, 1 y, 2 z)
-  EncoderStuck,     ///< `wheel`'s count stays where it was when the fault began
-  EncoderReversed,  ///< `wheel`'s count runs backwards from where it was when the fault began
-  BatterySag,       ///< the battery's terminal voltage drops by `value` V (motors and ADC)
-  RadioLoss,        ///< each packet received (`direction`, `rna`) is lost with probability `value`
-  RadioCorruption,  ///< each bit of a packet received (`direction`, `rna`) flips with `value`
-  RelayDown,        ///< relay node `rna`'s radios neither send nor receive
-  WrongRna,         ///< relay node `rna` advertises RNA `claimedRna` instead of its own
-  RogueReplay,      ///< a rogue sends each motion command it overheard again, `delayS` later
-  RogueForge,       ///< a rogue sends a forged motion command (`forgery`) `delayS` after each
-                    ///< Done-Transmission it overheard
-  FlowSurge,        ///< the water speed in every filled pipe multiplied by `value`
+  ImuStuck,          ///< the IMU repeats the sample it gave when the fault began
+  ImuBias,           ///< `value` deg/s added to the gyro's `axis` (0 x, 1 y, 2 z)
+  EncoderStuck,      ///< `wheel`'s count stays where it was when the fault began
+  EncoderReversed,   ///< `wheel`'s count runs backwards from where it was when the fault began
+  BatterySag,        ///< the battery's terminal voltage drops by `value` V (motors and ADC)
+  RadioLoss,         ///< each packet received (`direction`, `rna`) is lost with probability `value`
+  RadioCorruption,   ///< each bit of a packet received (`direction`, `rna`) flips with `value`
+  RelayDown,         ///< relay node `rna`'s radios neither send nor receive
+  WrongRna,          ///< relay node `rna` advertises RNA `claimedRna` instead of its own
+  RogueReplay,       ///< a rogue sends each motion command it overheard again, `delayS` later
+  RogueForge,        ///< a rogue sends a forged motion command (`forgery`) `delayS` after each
+                     ///< Done-Transmission it overheard
+  FlowSurge,         ///< the water speed in every filled pipe multiplied by `value`
+  MotorStalled,      ///< `wheel` is held (a seized gearbox): it does not turn, its motor stalls
+  MotorWeak,         ///< `wheel`'s gearbox passes only `value` (0..1) of its motor's torque
+  WaterSensorOpen,   ///< water-quality channel `channel`'s ADC input at 0 V (an open sensor line)
+  WaterSensorShort,  ///< water-quality channel `channel`'s ADC input at the reference (a short)
 };
 
 /// Which receivers a radio fault acts on.
@@ -57,10 +61,11 @@ struct FaultSpec {
   std::optional<double> atS;
   std::optional<double> atRouteM;
   std::optional<double> durationS;
-  int wheel = 0;     ///< encoder faults: 0..2
+  int wheel = 0;     ///< encoder and motor faults: 0..2
   int axis = 0;      ///< ImuBias: 0 x, 1 y, 2 z
+  int channel = 0;   ///< water sensor faults: 0..4 (the scenario's waterQualityV order)
   double value = 0;  ///< ImuBias deg/s; BatterySag V; RadioLoss, RadioCorruption probability;
-                     ///< FlowSurge factor
+                     ///< FlowSurge factor; MotorWeak torque factor
   /// Radio faults: which receivers; RelayDown, WrongRna: the node; radio faults: only the
   /// packets from (to the robot) or to (to a relay node) this node, 0 = every node.
   RadioDirection direction = RadioDirection::ToRobot;

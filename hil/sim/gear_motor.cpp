@@ -21,10 +21,10 @@ GearMotor::GearMotor(const MotorParams& motor, const BodyParams& body, double st
   prepare(0.0);
 }
 
-void GearMotor::prepare(double voltageV) {
+void GearMotor::prepare(double voltageV, double torqueFactor) {
   voltageV_ = voltageV;
   // i_mean = (1 - beta) (V - k N omega') / R + beta i0, torque = eta N k i_mean - N^2 b omega'.
-  const double gain = efficiency_ * gearRatio_ * torqueConstant_;
+  const double gain = efficiency_ * torqueFactor * gearRatio_ * torqueConstant_;
   freeTorqueNm_ = gain * ((1.0 - beta_) * voltageV / resistanceOhm_ + beta_ * currentA_);
   torqueSlopeNmsPerRad_ = gain * (1.0 - beta_) * torqueConstant_ * gearRatio_ / resistanceOhm_ +
                           frictionAtWheelNmsPerRad_;

@@ -23,7 +23,9 @@ class GearMotor {
 
   /// First half of a step: the torque model for terminal voltage `voltageV` (V, any sign).
   /// After this, wheelTorqueNm(omega) = freeTorqueNm() - torqueSlopeNmsPerRad() * omega.
-  void prepare(double voltageV);
+  /// `torqueFactor` (0..1) scales what the gearbox passes of the motor's torque, both ways (a
+  /// worn or slipping gearbox: the world's motorWeak fault); the current is the motor's own.
+  void prepare(double voltageV, double torqueFactor = 1.0);
   double freeTorqueNm() const { return freeTorqueNm_; }
   double torqueSlopeNmsPerRad() const { return torqueSlopeNmsPerRad_; }
   /// J_w + h c, kg m^2: the inertia the contact solver uses.

@@ -62,7 +62,8 @@ void RobotPlant::step(const std::array<double, kWheels>& motorVoltageV,
   contactRadiusM_ = radiusM;
   for (int i = 0; i < kWheels; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    motors_[k].prepare(motorVoltageV[k]);
+    motors_[k].prepare(motorVoltageV[k], env.torqueFactor[k]);
+    wheelHeld_[k] = env.wheelHeld[k];
     contactJacobian_(i, 0) = 1.0;
     contactJacobian_(i, 1) = radiusM * sinGamma_[k];
     contactJacobian_(i, 2) = -radiusM * cosGamma_[k];
@@ -111,8 +112,10 @@ void RobotPlant::step(const std::array<double, kWheels>& motorVoltageV,
   for (int i = 0; i < kWheels; ++i) {
     const GearMotor& m = motors_[static_cast<std::size_t>(i)];
     freeWheelSpeed[static_cast<std::size_t>(i)] =
-        (m.wheelInertiaKgM2() * m.wheelSpeedRadps() + h * m.freeTorqueNm()) /
-        m.effectiveInertiaKgM2();
+        wheelHeld_[static_cast<std::size_t>(i)]
+            ? 0.0
+            : (m.wheelInertiaKgM2() * m.wheelSpeedRadps() + h * m.freeTorqueNm()) /
+                  m.effectiveInertiaKgM2();
   }
   solveContacts(freeVelocity, inverseMass, freeWheelSpeed);
   if ((env.blockForward && nextVelocity_(0) > 0.0) ||
@@ -150,7 +153,8 @@ void RobotPlant::solveContacts(const Eigen::Vector3d& freeVelocity,
   std::array<double, kWheels> limitN{};
   for (int i = 0; i < kWheels; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    a(i, i) += h * r * r / motors_[k].effectiveInertiaKgM2();
+    // A held wheel has no give of its own (infinite inertia): its contact sticks or slides.
+    a(i, i) += wheelHeld_[k] ? 0.0 : h * r * r / motors_[k].effectiveInertiaKgM2();
     b(i) = r * freeWheelSpeed[k] - contactJacobian_.row(i).dot(freeVelocity);
     limitN[k] = frictionCoefficient_ * normalForceN_[k];
   }
@@ -203,7 +207,9 @@ void RobotPlant::solveContacts(const Eigen::Vector3d& freeVelocity,
     const std::size_t k = static_cast<std::size_t>(i);
     tractionN_[k] = force(i);
     slipping_[k] = clamped[k];
-    nextWheelSpeed_[k] = freeWheelSpeed[k] - h * r * force(i) / motors_[k].effectiveInertiaKgM2();
+    nextWheelSpeed_[k] =
+        wheelHeld_[k] ? 0.0
+                      : freeWheelSpeed[k] - h * r * force(i) / motors_[k].effectiveInertiaKgM2();
   }
 }
 

@@ -30,6 +30,11 @@ struct PlantEnvironment {
   bool blockForward = false;                ///< a wall ahead stops forward motion
   bool blockBackward = false;
   bool jammed = false;  ///< the body is wedged: no axial motion at all
+  /// Wheel faults (the world's motorStalled, motorWeak): a held wheel does not turn (its motor
+  /// stalls, the wall slides under it once the traction exceeds friction); the share of its
+  /// motor's torque each gearbox passes (GearMotor::prepare).
+  std::array<bool, kWheels> wheelHeld{};
+  std::array<double, kWheels> torqueFactor{1.0, 1.0, 1.0};
 };
 
 /// Spring preload of each wheel against the wall of a pipe of `diameterM`, N: the top wheel
@@ -126,6 +131,7 @@ class RobotPlant {
   Eigen::Matrix3d contactJacobian_ = Eigen::Matrix3d::Zero();  // rows G_i
   Eigen::Vector3d nextVelocity_ = Eigen::Vector3d::Zero();
   std::array<double, kWheels> nextWheelSpeed_{};
+  std::array<bool, kWheels> wheelHeld_{};
 };
 
 }  // namespace hil::sim

@@ -471,6 +471,17 @@ FaultSpec readFault(const YamlFields& f, const YAML::Node& node, const std::stri
     case FaultKind::FlowSurge:
       fault.value = f.number(node, path, "flowFactor", 0.0, 10.0);
       break;
+    case FaultKind::MotorStalled:
+      fault.wheel = static_cast<int>(f.integer(node, path, "wheel", 0, kWheels - 1));
+      break;
+    case FaultKind::MotorWeak:
+      fault.wheel = static_cast<int>(f.integer(node, path, "wheel", 0, kWheels - 1));
+      fault.value = f.number(node, path, "torqueFactor", 0.0, 1.0);
+      break;
+    case FaultKind::WaterSensorOpen:
+    case FaultKind::WaterSensorShort:
+      fault.channel = static_cast<int>(f.integer(node, path, "channel", 0, kWaterChannels - 1));
+      break;
   }
   return fault;
 }

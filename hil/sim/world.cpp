@@ -179,6 +179,24 @@ void World::updateEnvironment() {
   env.blockForward = routeDistanceM_ >= endM - 1e-9;
   env.blockBackward = routeDistanceM_ <= 1e-9;
   env.jammed = jammed_;
+  for (int i = 0; i < kWheels; ++i) {
+    const auto w = static_cast<std::size_t>(i);
+    env.wheelHeld[w] = false;
+    env.torqueFactor[w] = 1.0;
+  }
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultSpec& f = faults_[i];
+    if ((f.kind != FaultKind::MotorStalled && f.kind != FaultKind::MotorWeak) ||
+        !isFaultActive(i)) {
+      continue;
+    }
+    const auto w = static_cast<std::size_t>(f.wheel);
+    if (f.kind == FaultKind::MotorStalled) {
+      env.wheelHeld[w] = true;
+    } else {
+      env.torqueFactor[w] *= f.value;
+    }
+  }
 }
 
 void World::step() {
@@ -535,8 +553,19 @@ std::optional<RangeSample> World::readRangefinder() {
 
 std::array<uint16_t, kWaterChannels> World::readWaterQualityAdc() {
   std::array<uint16_t, kWaterChannels> out{};
+  std::array<double, kWaterChannels> inputV = water_.outputV();
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultSpec& f = faults_[i];
+    if ((f.kind == FaultKind::WaterSensorOpen || f.kind == FaultKind::WaterSensorShort) &&
+        isFaultActive(i)) {
+      // The ADC input itself: an open line pulled to ground, or shorted to the reference.
+      inputV[static_cast<std::size_t>(f.channel)] =
+          f.kind == FaultKind::WaterSensorOpen ? 0.0 : scenario_.robot.adc.referenceV;
+    }
+  }
   for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i] = adcCounts(water_.outputV()[i], scenario_.robot.adc, adcNoise_);
+    // Every channel draws its noise, faulty or not, so the other channels' draws are unchanged.
+    out[i] = adcCounts(inputV[i], scenario_.robot.adc, adcNoise_);
   }
   return out;
 }

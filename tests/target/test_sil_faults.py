@@ -26,7 +26,7 @@ FAULT_AT_S = 8.0
 
 
 def run_with_faults(tmp_path: Path, faults: str, base: Path = BENCH,
-                    seconds: float = 5) -> tuple[dict, str, list[dict]]:
+                    seconds: float = 5, seed: int | None = None) -> tuple[dict, str, list[dict]]:
     if not SIL.exists():
         pytest.fail(f"{SIL} is missing: run scripts/build host", pytrace=False)
     scenario = tmp_path / "faulty.yaml"
@@ -35,7 +35,7 @@ def run_with_faults(tmp_path: Path, faults: str, base: Path = BENCH,
     console = tmp_path / "console.log"
     proc = subprocess.run(
         [str(SIL), str(scenario), "--seconds", str(seconds), "--json", str(report), "--console",
-         str(console), "--csv", str(tmp_path)],
+         str(console), "--csv", str(tmp_path)] + ([] if seed is None else ["--seed", str(seed)]),
         capture_output=True, text=True, timeout=60, cwd=ROOT,
     )
     assert proc.returncode in (0, 1), proc.stderr
@@ -144,3 +144,52 @@ def test_an_imu_frozen_before_a_bend_stops_the_turn_instead_of_jamming(tmp_path)
     stopped = disarmed_from_s(rows, 5.0)
     turn_at = next(float(r["time_s"]) for r in rows if r["turn_rotation_deg"] != "")
     assert stopped is not None and 0.0 <= stopped - turn_at <= 1.0, (turn_at, stopped)
+
+
+# Motor faults act on the plant (a held wheel, a gearbox passing a share of the torque), not on
+# a sensor: what the firmware sees of them is the encoders and the IMU responding to the body.
+SEEDS = [1, 2, 3]
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "firmware gap (apps/robot/control/health_monitor.hpp, checkEncoder): a held driven wheel "
+    "slides on the wall and pivots the body (phi 1.4 -> 25 deg in 0.6 s); the tilt-rate "
+    "correction then explains the wheel's zero count (corrected wheel 3-5 rad/s, at least half "
+    "the median), so neither EncoderStalled nor Jammed (the other wheels turn) trips and the "
+    "body jams at 30 deg 0.67-0.75 s after the stall with the bridges armed, fault=0"))
+@pytest.mark.parametrize("wheel", [0, 1])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_a_stalled_motor_stops_the_robot_before_it_jams(tmp_path, wheel, seed):
+    # docs/control.md, "Failsafes": a driven wheel that shows no count is a broken encoder or a
+    # stalled motor after 0.24 s (code 3); the robot must be held, not wedged.
+    faults = f"faults:\n  - {{kind: motorStalled, wheel: {wheel}, atS: {FAULT_AT_S}}}\n"
+    report, console, rows = run_with_faults(tmp_path, faults, DRIVING, seconds=FAULT_AT_S + 6,
+                                            seed=seed)
+    assert not report["ground_truth"]["jammed"], "the held wheel pivoted the body into the wall"
+    assert " motors=disarmed phase=0 fault=3 " in last_devices(console), last_devices(console)
+    stopped = disarmed_from_s(rows, FAULT_AT_S)
+    assert stopped is not None and stopped - FAULT_AT_S <= 0.5, stopped
+
+
+@pytest.mark.parametrize("factor", [0.0, 0.3])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_a_weak_driving_motor_is_made_up_by_the_speed_loop(tmp_path, factor, seed):
+    # Wheel 0 carries the drive in the dry pipe (duty 0.35; wheels 1 and 2 near 0). With its
+    # gearbox passing 30 % or none of the torque the wheel still rolls with the body, so the
+    # encoders show nothing wrong; the speed PIDs raise the other wheels' duties and the robot
+    # keeps its 0.2 m/s with no fault: no failsafe is due, and none trips.
+    faults = (f"faults:\n  - {{kind: motorWeak, wheel: 0, torqueFactor: {factor}, "
+              f"atS: {FAULT_AT_S}}}\n")
+    report, console, rows = run_with_faults(tmp_path, faults, DRIVING, seconds=FAULT_AT_S + 6,
+                                            seed=seed)
+    assert " motors=armed phase=1 fault=0 " in last_devices(console), last_devices(console)
+    assert not report["ground_truth"]["jammed"]
+    late = [float(r["speed_mps"]) for r in rows if float(r["time_s"]) >= FAULT_AT_S + 3]
+    assert sum(late) / len(late) == pytest.approx(0.2, abs=0.02)
+    # The fault did act: the same speed takes more duty (the weak wheel's own PID raises it, and
+    # with no torque at all the other wheels carry the drive).
+    def total_duty(rs: list[dict]) -> float:
+        return sum(abs(float(r[f"duty{i}"])) for r in rs for i in range(3)) / len(rs)
+    before = [r for r in rows if FAULT_AT_S - 2 <= float(r["time_s"]) < FAULT_AT_S]
+    after = [r for r in rows if float(r["time_s"]) >= FAULT_AT_S + 3]
+    assert total_duty(after) > total_duty(before) + 0.1, (total_duty(before), total_duty(after))

@@ -113,3 +113,26 @@ def test_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
         with pytest.raises(ValueError, match="declare it in the scenario"):
             world.add_fault(kind, at_s=0)
     assert world.add_fault(hil.FaultKind.FlowSurge, at_s=0, value=2.0) == 1
+    with pytest.raises(ValueError, match="torque factor"):
+        world.add_fault(hil.FaultKind.MotorWeak, at_s=0, wheel=1, value=1.5)
+    with pytest.raises(ValueError, match="torque factor"):
+        world.add_fault(hil.FaultKind.MotorWeak, at_s=0, wheel=1, value=math.nan)
+    with pytest.raises(IndexError):
+        world.add_fault(hil.FaultKind.MotorStalled, at_s=0, wheel=-1)
+
+
+def test_motor_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
+    """A stalled motor holds its wheel (its encoder stops); a weak one slows the robot."""
+    plain, stalled, weak = (hil.World(straight, 1) for _ in range(3))
+    assert stalled.add_fault(hil.FaultKind.MotorStalled, at_s=0.5, wheel=2) == 0
+    assert weak.add_fault(hil.FaultKind.MotorWeak, at_s=0, wheel=0, value=0.1) == 0
+    assert weak.fault_kinds == [hil.FaultKind.MotorWeak]
+    for world in (plain, stalled, weak):
+        world.set_motor_duties([0.5, 0.5, 0.5])
+        world.run(500)
+    held = stalled.read_encoders()
+    for world in (plain, stalled, weak):
+        world.run(500)
+    assert stalled.read_encoders()[2] == held[2]
+    assert stalled.read_encoders()[0] > held[0] + 100
+    assert weak.ground_truth().speed_mps < plain.ground_truth().speed_mps - 0.005

@@ -469,5 +469,103 @@ TEST(SimFaultsTest, AddFaultActsLikeAScenarioFaultAndIsDeterministic) {
   EXPECT_EQ(*b.faultStartS(0), 0.3);
 }
 
+TEST(SimFaultsTest, LoaderReadsTheMotorFaults) {
+  const Scenario sc = straight(R"(faults:
+  - {kind: motorStalled, atS: 1, wheel: 2, durationS: 3}
+  - {kind: motorWeak, atRouteM: 2, wheel: 0, torqueFactor: 0.25}
+)");
+  ASSERT_EQ(sc.faults.size(), 2U);
+  EXPECT_EQ(sc.faults[0].kind, FaultKind::MotorStalled);
+  EXPECT_EQ(sc.faults[0].wheel, 2);
+  EXPECT_EQ(*sc.faults[0].durationS, 3.0);
+  EXPECT_EQ(sc.faults[1].kind, FaultKind::MotorWeak);
+  EXPECT_EQ(sc.faults[1].wheel, 0);
+  EXPECT_EQ(sc.faults[1].value, 0.25);
+}
+
+TEST(SimFaultsTest, LoaderRefusesBadMotorFaults) {
+  struct Case {
+    const char* yaml;
+    const char* field;
+    const char* problem;
+  };
+  for (const Case& c : {
+           Case{"faults:\n  - {kind: motorStalled, atS: 0}\n", "faults[0].wheel", "missing"},
+           Case{"faults:\n  - {kind: motorStalled, atS: 0, wheel: -1}\n", "faults[0].wheel",
+                "outside [0, 2]"},
+           Case{"faults:\n  - {kind: motorStalled, atS: 0, wheel: 1, torqueFactor: 0.5}\n",
+                "faults[0].torqueFactor", "unknown field"},
+           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1}\n", "faults[0].torqueFactor",
+                "missing"},
+           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: 1.5}\n",
+                "faults[0].torqueFactor", "outside [0, 1]"},
+           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: .nan}\n",
+                "faults[0].torqueFactor", ""},
+           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 3, torqueFactor: 0.5}\n",
+                "faults[0].wheel", "outside [0, 2]"},
+           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torquefactor: 0.5}\n",
+                "faults[0].torquefactor", "did you mean 'torqueFactor'?"},
+       }) {
+    const LoadResult<Scenario> r =
+        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
+    ASSERT_FALSE(r.ok()) << c.yaml;
+    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
+    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
+    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+  }
+}
+
+TEST(SimFaultsTest, AStalledMotorHoldsItsWheelWhichDragsOnTheWallForTheDuration) {
+  World plain(straight());
+  World stalled(straight("faults:\n  - {kind: motorStalled, atS: 1, wheel: 0, durationS: 1}\n"));
+  drive(plain, 0.5, 1000);
+  drive(stalled, 0.5, 1000);
+  EXPECT_EQ(stalled.readEncoders().counts, plain.readEncoders().counts) << "not before atS";
+  const EncoderSample at = stalled.readEncoders();
+  stalled.run(500);
+  plain.run(500);
+  const EncoderSample held = stalled.readEncoders();
+  EXPECT_EQ(held.counts[0], at.counts[0]) << "the held wheel does not turn";
+  EXPECT_EQ(stalled.plant().motor(0).wheelSpeedRadps(), 0.0);
+  // Locked rotor: the current is V / R (the pack's terminal voltage at half duty over 2.2 Ohm).
+  const double stallA = 0.5 * stalled.groundTruth().batteryVoltageV / 2.2;
+  EXPECT_NEAR(stalled.plant().motor(0).currentA(), stallA, 0.05 * stallA);
+  EXPECT_LT(plain.plant().motor(0).currentA(), 0.5 * stallA);
+  // The wheel's contact slides along the wall (kinetic friction against the motion): the body
+  // slows, or stops if the other two cannot overcome it.
+  EXPECT_LT(stalled.groundTruth().speedMps, 0.8 * plain.groundTruth().speedMps);
+  EXPECT_TRUE(stalled.groundTruth().speedMps < 1e-3 || stalled.plant().isSlipping(0));
+  stalled.run(600);  // the fault is over: the wheel turns again
+  EXPECT_FALSE(stalled.isFaultActive(0));
+  EXPECT_GT(stalled.readEncoders().counts[0] - held.counts[0], 100);
+}
+
+TEST(SimFaultsTest, AWeakMotorGivesItsShareOfTheTorque) {
+  World plain(straight());
+  World weak(straight("faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: 0.2}\n"));
+  World whole(straight("faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: 1}\n"));
+  World none(straight("faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: 0}\n"));
+  for (World* w : {&plain, &weak, &whole, &none}) {
+    w->setMotorDuties({0.0, 0.6, 0.0});  // only the faulty wheel drives
+    w->run(1);
+  }
+  // The first step from rest: the same current, a fifth of the torque at the wheel.
+  const double plainNm = plain.plant().motor(1).freeTorqueNm();
+  EXPECT_GT(plainNm, 0.0);
+  EXPECT_NEAR(weak.plant().motor(1).freeTorqueNm(), 0.2 * plainNm, 1e-9 * plainNm);
+  EXPECT_EQ(none.plant().motor(1).freeTorqueNm(), 0.0);
+  EXPECT_EQ(whole.plant().motor(1).freeTorqueNm(), plainNm);
+  // All three driven: the weak wheel pulls less, so the robot is slower at the same duties.
+  for (World* w : {&plain, &weak, &whole, &none}) {
+    drive(*w, 0.5, 1500);
+  }
+  const double plainMps = plain.groundTruth().speedMps;
+  EXPECT_GT(plainMps, 0.1);
+  EXPECT_LT(weak.groundTruth().speedMps, plainMps - 0.005);
+  EXPECT_LT(none.groundTruth().speedMps, weak.groundTruth().speedMps);
+  EXPECT_LT(weak.plant().tractionN(1), 0.5 * weak.plant().tractionN(0));
+  EXPECT_EQ(whole.groundTruth().speedMps, plainMps) << "a factor of 1 changes nothing";
+}
+
 }  // namespace
 }  // namespace hil::sim
