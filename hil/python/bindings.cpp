@@ -251,13 +251,16 @@ void bindWorldEnums(py::module_& m) {
       .value("RogueForge", sim::FaultKind::RogueForge)
       .value("FlowSurge", sim::FaultKind::FlowSurge)
       .value("MotorStalled", sim::FaultKind::MotorStalled)
-      .value("MotorWeak", sim::FaultKind::MotorWeak);
+      .value("MotorWeak", sim::FaultKind::MotorWeak)
+      .value("WaterSensorOpen", sim::FaultKind::WaterSensorOpen)
+      .value("WaterSensorShort", sim::FaultKind::WaterSensorShort)
+      .value("ImuNoisy", sim::FaultKind::ImuNoisy);
 }
 
 // A fault from add_fault()'s arguments, checked as the scenario loader checks `faults:`.
 sim::FaultSpec faultFromArguments(sim::FaultKind kind, std::optional<double> atS,
                                   std::optional<double> atRouteM, std::optional<double> durationS,
-                                  int wheel, const std::string& axis, double value) {
+                                  int wheel, const std::string& axis, double value, int channel) {
   auto finiteIn = [](const char* name, double v, double lo, double hi) {
     if (!std::isfinite(v) || v < lo || v > hi) {
       throw py::value_error(std::string(name) + " must be in [" + std::to_string(lo) + ", " +
@@ -288,6 +291,10 @@ sim::FaultSpec faultFromArguments(sim::FaultKind kind, std::optional<double> atS
     throw py::value_error("axis must be 'x', 'y' or 'z', not '" + axis + "'");
   }
   fault.axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+  if (channel < 0 || channel >= sim::kWaterChannels) {
+    throw py::index_error("channel " + std::to_string(channel) + " is not 0..4");
+  }
+  fault.channel = channel;
   switch (kind) {
     case sim::FaultKind::ImuBias:
       finiteIn("value (gyro bias, deg/s)", value, -250.0, 250.0);
@@ -304,6 +311,14 @@ sim::FaultSpec faultFromArguments(sim::FaultKind kind, std::optional<double> atS
       break;
     case sim::FaultKind::MotorWeak:
       finiteIn("value (torque factor)", value, 0.0, 1.0);
+      break;
+    case sim::FaultKind::ImuNoisy:
+      // The same sigma on the gyro (deg/s) and the accelerometer (m/s^2).
+      finiteIn("value (noise sigma)", value, 0.0, 20.0);
+      if (value == 0.0) {
+        throw py::value_error("value (noise sigma) must be above 0 for ImuNoisy");
+      }
+      fault.accelNoiseMps2 = value;
       break;
     case sim::FaultKind::RelayDown:
     case sim::FaultKind::WrongRna:
@@ -590,16 +605,18 @@ void bindWorld(py::module_& m) {
           "add_fault",
           [](World& w, sim::FaultKind kind, std::optional<double> atS,
              std::optional<double> atRouteM, std::optional<double> durationS, int wheel,
-             const std::string& axis, double value) {
+             const std::string& axis, double value, int channel) {
             return w.addFault(
-                faultFromArguments(kind, atS, atRouteM, durationS, wheel, axis, value));
+                faultFromArguments(kind, atS, atRouteM, durationS, wheel, axis, value, channel));
           },
           "kind"_a, "at_s"_a = py::none(), "at_route_m"_a = py::none(), "duration_s"_a = py::none(),
-          "wheel"_a = 0, "axis"_a = "z", "value"_a = 0.0,
+          "wheel"_a = 0, "axis"_a = "z", "value"_a = 0.0, "channel"_a = 0,
           "Adds a fault (FaultKind) from at_s or from when the robot reaches at_route_m, for "
           "duration_s (None: to the end); wheel for encoder and motor faults, axis and value "
           "(deg/s) for ImuBias, value in V for BatterySag, a probability for "
-          "RadioLoss/RadioCorruption, the torque factor 0..1 for MotorWeak. "
+          "RadioLoss/RadioCorruption, the torque factor 0..1 for MotorWeak; channel (0..4) for "
+          "WaterSensorOpen/WaterSensorShort; for ImuNoisy value is the extra sigma in deg/s on the "
+          "gyro and in m/s^2 on the accelerometer. "
           "Returns its index. Bad values raise ValueError (IndexError for the wheel).")
       .def("is_fault_active", &World::isFaultActive, "index"_a,
            "True while fault `index` acts (the scenario's faults first).")

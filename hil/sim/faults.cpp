@@ -7,12 +7,12 @@ namespace hil::sim {
 namespace {
 
 constexpr FaultKind kKinds[] = {
-    FaultKind::ImuStuck,        FaultKind::ImuBias,    FaultKind::EncoderStuck,
-    FaultKind::EncoderReversed, FaultKind::BatterySag, FaultKind::RadioLoss,
-    FaultKind::RadioCorruption, FaultKind::RelayDown,  FaultKind::WrongRna,
-    FaultKind::RogueReplay,     FaultKind::RogueForge, FaultKind::FlowSurge,
-    FaultKind::MotorStalled,    FaultKind::MotorWeak,  FaultKind::WaterSensorOpen,
-    FaultKind::WaterSensorShort};
+    FaultKind::ImuStuck,         FaultKind::ImuBias,    FaultKind::EncoderStuck,
+    FaultKind::EncoderReversed,  FaultKind::BatterySag, FaultKind::RadioLoss,
+    FaultKind::RadioCorruption,  FaultKind::RelayDown,  FaultKind::WrongRna,
+    FaultKind::RogueReplay,      FaultKind::RogueForge, FaultKind::FlowSurge,
+    FaultKind::MotorStalled,     FaultKind::MotorWeak,  FaultKind::WaterSensorOpen,
+    FaultKind::WaterSensorShort, FaultKind::ImuNoisy};
 
 }  // namespace
 
@@ -50,6 +50,8 @@ const char* toString(FaultKind kind) {
       return "waterSensorOpen";
     case FaultKind::WaterSensorShort:
       return "waterSensorShort";
+    case FaultKind::ImuNoisy:
+      return "imuNoisy";
   }
   return "?";
 }

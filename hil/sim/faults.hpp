@@ -31,6 +31,7 @@ enum class FaultKind {
   MotorWeak,         ///< `wheel`'s gearbox passes only `value` (0..1) of its motor's torque
   WaterSensorOpen,   ///< water-quality channel `channel`'s ADC input at 0 V (an open sensor line)
   WaterSensorShort,  ///< water-quality channel `channel`'s ADC input at the reference (a short)
+  ImuNoisy,  ///< extra white noise on every IMU axis: `value` deg/s (gyro), `accelNoiseMps2`
 };
 
 /// Which receivers a radio fault acts on.
@@ -70,9 +71,10 @@ struct FaultSpec {
   /// packets from (to the robot) or to (to a relay node) this node, 0 = every node.
   RadioDirection direction = RadioDirection::ToRobot;
   uint16_t rna = 0;
-  uint16_t claimedRna = 0;  ///< WrongRna: the RNA advertised
-  double delayS = 0.0;      ///< RogueReplay, RogueForge: from what was overheard to the send
-  double rssiDbm = -60.0;   ///< RogueReplay, RogueForge: the rogue's power at the robot
+  uint16_t claimedRna = 0;      ///< WrongRna: the RNA advertised
+  double accelNoiseMps2 = 0.0;  ///< ImuNoisy: the accelerometer's extra sigma, m/s^2
+  double delayS = 0.0;          ///< RogueReplay, RogueForge: from what was overheard to the send
+  double rssiDbm = -60.0;       ///< RogueReplay, RogueForge: the rogue's power at the robot
   Forgery forgery = Forgery::Mac;
   int line = 0;  ///< line in the scenario file, 0 if added by API
 };

@@ -19,6 +19,7 @@ enum class NoiseStream : uint64_t {
   Radio = 5,
   Bias = 6,
   Fault = 7,
+  ImuFault = 8,  ///< the imuNoisy fault's extra noise (a radio fault's draws stay the same)
 };
 
 /// One noise stream. Not thread-safe; no global state.

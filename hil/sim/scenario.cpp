@@ -482,6 +482,14 @@ FaultSpec readFault(const YamlFields& f, const YAML::Node& node, const std::stri
     case FaultKind::WaterSensorShort:
       fault.channel = static_cast<int>(f.integer(node, path, "channel", 0, kWaterChannels - 1));
       break;
+    case FaultKind::ImuNoisy:
+      // Sigmas; the ranges the MPU-6050 measures at all (+-250 deg/s, +-2 g) bound them.
+      fault.value = f.numberOr(node, path, "gyroNoiseDegps", 0.0, 0.0, 250.0);
+      fault.accelNoiseMps2 = f.numberOr(node, path, "accelNoiseMps2", 0.0, 0.0, 20.0);
+      if (fault.value == 0.0 && fault.accelNoiseMps2 == 0.0) {
+        f.fail(node, path, "an imuNoisy fault needs gyroNoiseDegps or accelNoiseMps2 above 0");
+      }
+      break;
   }
   return fault;
 }

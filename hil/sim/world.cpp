@@ -99,7 +99,8 @@ World::World(const Scenario& scenario, uint64_t seed)
       radio_(std::make_unique<RadioMedium>(channel_, relayEndpoints(scenario_.network), seed)),
       adcNoise_(seed, NoiseStream::Adc),
       rangeNoise_(seed, NoiseStream::Rangefinder),
-      faultNoise_(seed, NoiseStream::Fault) {
+      faultNoise_(seed, NoiseStream::Fault),
+      imuFaultNoise_(seed, NoiseStream::ImuFault) {
   for (const FaultSpec& fault : scenario_.faults) {
     addFault(fault);
   }
@@ -480,6 +481,20 @@ ImuSample World::readImu() {
       int16_t& axis = sample.gyroLsb[static_cast<std::size_t>(faults_[i].axis)];
       const double lsb = static_cast<double>(axis) + faults_[i].value * 131.0;
       axis = static_cast<int16_t>(std::clamp(std::nearbyint(lsb), -32768.0, 32767.0));
+    }
+    if (faults_[i].kind == FaultKind::ImuNoisy && isFaultActive(i)) {
+      const double gyroLsbPerDegps = 32768.0 / scenario_.robot.imu.gyroRangeDps;
+      const double accelLsbPerMps2 = 32768.0 / (scenario_.robot.imu.accelRangeG * 9.80665);
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double gyro =
+            sample.gyroLsb[a] + imuFaultNoise_.gaussian(faults_[i].value) * gyroLsbPerDegps;
+        const double accel = sample.accelLsb[a] +
+                             imuFaultNoise_.gaussian(faults_[i].accelNoiseMps2) * accelLsbPerMps2;
+        sample.gyroLsb[a] =
+            static_cast<int16_t>(std::clamp(std::nearbyint(gyro), -32768.0, 32767.0));
+        sample.accelLsb[a] =
+            static_cast<int16_t>(std::clamp(std::nearbyint(accel), -32768.0, 32767.0));
+      }
     }
   }
   lastImu_ = sample;

@@ -231,6 +231,7 @@ class World {
   std::vector<FaultSpec> faults_;
   std::vector<std::optional<double>> faultStartS_;
   NoiseSource faultNoise_;
+  NoiseSource imuFaultNoise_;
   FaultCounters faultCounters_;
   struct RoguePacket {
     double dueS;

@@ -193,3 +193,78 @@ def test_a_weak_driving_motor_is_made_up_by_the_speed_loop(tmp_path, factor, see
     before = [r for r in rows if FAULT_AT_S - 2 <= float(r["time_s"]) < FAULT_AT_S]
     after = [r for r in rows if float(r["time_s"]) >= FAULT_AT_S + 3]
     assert total_duty(after) > total_duty(before) + 0.1, (total_duty(before), total_duty(after))
+
+
+# Water sensor faults act on the ADC inputs of the water-quality channels (the sensor's own output
+# is unchanged). A mission takes the samples: the mission-faults network with the documented
+# default water (docs/world-model.md: pH 7.6, 0.8 mg/L Cl, 1 NTU, 450 uS/cm, 14 degC), which
+# every channel reads in range without a fault (flags=0).
+MISSION = ROOT / "hil" / "scenarios" / "mission-faults-clean.yaml"
+DEFAULT_WATER = "waterQualityV: [2.39, 0.90, 4.197, 1.90, 0.64]"
+WATER_NAMES = ["ph", "cl_mgl", "turb_ntu", "cond_uscm", "temp_c"]
+
+
+def run_mission_with_faults(tmp_path: Path, faults: str, seed: int) -> tuple[dict, str, list[dict]]:
+    text = re.sub(r"^waterQualityV:.*$", DEFAULT_WATER, MISSION.read_text(), flags=re.M)
+    scenario = tmp_path / "water.yaml"
+    scenario.write_text(text + faults)
+    report, console, log = (tmp_path / n for n in ("report.json", "console.log", "sil.log"))
+    proc = subprocess.run(
+        [str(SIL), str(scenario), "--mission", "--seed", str(seed), "--json", str(report),
+         "--console", str(console), "--log", str(log)],
+        capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert proc.returncode in (0, 1), proc.stderr
+    records = [dict(f.split("=", 1) for f in line.split("PNU1 ", 1)[1].split())
+               for line in log.read_text().splitlines() if "PNU1 " in line and " ev=data " in line]
+    return json.loads(report.read_text()), console.read_text(), records
+
+
+@pytest.mark.parametrize("kind,channel", [("waterSensorOpen", 1), ("waterSensorShort", 3)])
+@pytest.mark.parametrize("seed", [3, 4, 5])
+def test_a_water_sensor_open_or_short_is_flagged_in_every_record(tmp_path, kind, channel, seed):
+    faults = f"faults:\n  - {{kind: {kind}, channel: {channel}, atS: 0}}\n"
+    report, console, records = run_mission_with_faults(tmp_path, faults, seed)
+    # The mission itself is not a water sensor's business: it completes as without the fault.
+    assert report["mission_outcome"] == "completed", report["failures"]
+    assert report["samples_delivered"] == report["samples_taken"] >= 3
+    assert len(records) == report["samples_delivered"]
+    for record in records:
+        # Flagged (bit `channel` of the data packet's flags: sensor failed), never a plausible
+        # value passed off as a measurement; the other four channels are in range and unflagged.
+        assert int(record["flags"]) == 1 << channel, record
+        milli = [int(record[f"s{i}_milli"]) for i in range(5)]
+        assert 7000 <= milli[0] <= 8200 and 300000 <= milli[3] <= 600000 or channel == 3, milli
+        assert 500 <= milli[1] <= 1100 or channel == 1, milli
+    # The status line names the channel saturated (an ADC at 0 or at full scale) and shows values
+    # on the others.
+    water = [line for line in console.splitlines() if line.startswith("water ")][-1]
+    fields = dict(f.split("=", 1) for f in water.split()[1:])
+    assert fields[WATER_NAMES[channel]] == "sat", water
+    for i, name in enumerate(WATER_NAMES):
+        if i != channel:
+            float(fields[name].rstrip("!"))
+            assert not fields[name].endswith("!"), water
+
+
+# A noisy IMU (the world's imuNoisy: extra white noise on every axis, from 0 s, through the
+# MPU-6050 fake's registers) in the 90-degree bend. "Moderate": 1 deg/s on the gyro (30 times
+# the chip's own 0.034 deg/s), 0.3 m/s^2 on the accelerometer. The defined outcome: the bend is
+# passed, or the firmware flags the IMU and holds the robot. Measured (docs/world-model.md):
+# no fault on any seed, the bend passed on seeds 1, 3, 5 and misaligned on 2 and 4.
+NOISY_MISALIGNS = ("firmware gap: no IMU noise check and the turn's rotation feedback takes "
+                   "the noise; seed 2 misaligned (rotation error 4.7 deg, tilt 6.5 deg), seed 4 "
+                   "(-4.0 deg, 5.7 deg) with fault=0; both pass without the fault")
+
+
+@pytest.mark.parametrize("seed", [1, pytest.param(2, marks=pytest.mark.xfail(
+    strict=True, reason=NOISY_MISALIGNS)), 3, pytest.param(4, marks=pytest.mark.xfail(
+        strict=True, reason=NOISY_MISALIGNS)), 5])
+def test_a_moderately_noisy_imu_still_gets_through_a_bend_or_is_flagged(tmp_path, seed):
+    report, console, rows = run_with_faults(
+        tmp_path, "faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: 1, accelNoiseMps2: 0.3}\n",
+        BEND, seconds=20, seed=seed)
+    devices = last_devices(console)
+    flagged = " motors=disarmed phase=0 " in devices and " fault=0 " not in devices
+    turns = report["control"]["turns"]
+    assert flagged or (len(turns) == 1 and turns[0]["outcome"] == "succeeded"), (devices, turns)
+    assert not report["ground_truth"]["jammed"]

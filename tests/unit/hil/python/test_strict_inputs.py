@@ -119,6 +119,8 @@ def test_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
         world.add_fault(hil.FaultKind.MotorWeak, at_s=0, wheel=1, value=math.nan)
     with pytest.raises(IndexError):
         world.add_fault(hil.FaultKind.MotorStalled, at_s=0, wheel=-1)
+    with pytest.raises(IndexError):
+        world.add_fault(hil.FaultKind.WaterSensorOpen, at_s=0, channel=5)
 
 
 def test_motor_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
@@ -136,3 +138,16 @@ def test_motor_faults_through_the_module(hil: ModuleType, straight: Any) -> None
     assert stalled.read_encoders()[2] == held[2]
     assert stalled.read_encoders()[0] > held[0] + 100
     assert weak.ground_truth().speed_mps < plain.ground_truth().speed_mps - 0.005
+
+
+def test_water_sensor_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
+    """An open channel reads 0 V at the ADC, a shorted one the reference; the others unchanged."""
+    plain, faulty = hil.World(straight, 1), hil.World(straight, 1)
+    assert faulty.add_fault(hil.FaultKind.WaterSensorOpen, at_s=0, channel=2) == 0
+    assert faulty.add_fault(hil.FaultKind.WaterSensorShort, at_s=0, channel=4) == 1
+    for world in (plain, faulty):
+        world.set_pump(True)
+        world.run(500)
+    p, f = plain.read_water_quality_adc(), faulty.read_water_quality_adc()
+    assert f[2] <= 1 and f[4] >= 1022
+    assert [f[i] for i in (0, 1, 3)] == [p[i] for i in (0, 1, 3)]

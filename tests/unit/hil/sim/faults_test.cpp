@@ -567,5 +567,144 @@ TEST(SimFaultsTest, AWeakMotorGivesItsShareOfTheTorque) {
   EXPECT_EQ(whole.groundTruth().speedMps, plainMps) << "a factor of 1 changes nothing";
 }
 
+TEST(SimFaultsTest, LoaderReadsAndRefusesTheWaterSensorFaults) {
+  const Scenario sc = straight(R"(faults:
+  - {kind: waterSensorOpen, atS: 1, channel: 4}
+  - {kind: waterSensorShort, atRouteM: 2, channel: 0, durationS: 5}
+)");
+  ASSERT_EQ(sc.faults.size(), 2U);
+  EXPECT_EQ(sc.faults[0].kind, FaultKind::WaterSensorOpen);
+  EXPECT_EQ(sc.faults[0].channel, 4);
+  EXPECT_EQ(sc.faults[1].kind, FaultKind::WaterSensorShort);
+  EXPECT_EQ(sc.faults[1].channel, 0);
+  struct Case {
+    const char* yaml;
+    const char* field;
+    const char* problem;
+  };
+  for (const Case& c : {
+           Case{"faults:\n  - {kind: waterSensorOpen, atS: 0}\n", "faults[0].channel", "missing"},
+           Case{"faults:\n  - {kind: waterSensorShort, atS: 0, channel: 5}\n", "faults[0].channel",
+                "outside [0, 4]"},
+           Case{"faults:\n  - {kind: waterSensorShort, atS: 0, channel: 1.5}\n",
+                "faults[0].channel", ""},
+           Case{"faults:\n  - {kind: waterSensorOpen, atS: 0, channel: 1, wheel: 1}\n",
+                "faults[0].wheel", "unknown field"},
+           Case{"faults:\n  - {kind: waterSensorOpen, atS: 0, chanel: 1}\n", "faults[0].chanel",
+                "did you mean 'channel'?"},
+           Case{"faults:\n  - {kind: motorStalled, atS: 0, wheel: 1, channel: 1}\n",
+                "faults[0].channel", "unknown field"},
+       }) {
+    const LoadResult<Scenario> r =
+        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
+    ASSERT_FALSE(r.ok()) << c.yaml;
+    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
+    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
+    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+  }
+}
+
+TEST(SimFaultsTest, AnOpenOrShortedWaterSensorPinsItsAdcInputAndLeavesTheOthers) {
+  World plain(straight());
+  World open(
+      straight("faults:\n  - {kind: waterSensorOpen, atS: 0.5, channel: 1, durationS: 1}\n"));
+  World shorted(straight("faults:\n  - {kind: waterSensorShort, atS: 0, channel: 3}\n"));
+  for (World* w : {&plain, &open, &shorted}) {
+    w->setPump(true);
+    w->run(400);
+  }
+  EXPECT_EQ(open.readWaterQualityAdc(), plain.readWaterQualityAdc()) << "not before atS";
+  shorted.readWaterQualityAdc();
+  for (int k = 0; k < 50; ++k) {
+    for (World* w : {&plain, &open, &shorted}) {
+      w->run(20);
+    }
+    const auto p = plain.readWaterQualityAdc();
+    const auto o = open.readWaterQualityAdc();
+    const auto s = shorted.readWaterQualityAdc();
+    EXPECT_LE(o[1], 1) << "an open line reads 0 V (the ADC's 0.5-LSB noise: now and then 1)";
+    EXPECT_GE(s[3], 1022) << "a short reads the reference (noise below full scale only)";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      EXPECT_TRUE(i == 1 || o[i] == p[i]) << "channel " << i << ": the same draws as without";
+      EXPECT_TRUE(i == 3 || s[i] == p[i]) << "channel " << i;
+    }
+  }
+  EXPECT_EQ(open.groundTruth().waterSensorV, plain.groundTruth().waterSensorV)
+      << "the sensor itself is fine: the truth is its output";
+  open.run(600);  // the open fault is over
+  EXPECT_FALSE(open.isFaultActive(0));
+  EXPECT_EQ(open.readWaterQualityAdc(), plain.readWaterQualityAdc());
+}
+
+TEST(SimFaultsTest, LoaderReadsAndRefusesTheNoisyImuFault) {
+  const Scenario sc = straight(R"(faults:
+  - {kind: imuNoisy, atS: 1, gyroNoiseDegps: 2, accelNoiseMps2: 0.5}
+  - {kind: imuNoisy, atS: 1, gyroNoiseDegps: 3}
+)");
+  ASSERT_EQ(sc.faults.size(), 2U);
+  EXPECT_EQ(sc.faults[0].kind, FaultKind::ImuNoisy);
+  EXPECT_EQ(sc.faults[0].value, 2.0);
+  EXPECT_EQ(sc.faults[0].accelNoiseMps2, 0.5);
+  EXPECT_EQ(sc.faults[1].accelNoiseMps2, 0.0);
+  struct Case {
+    const char* yaml;
+    const char* field;
+    const char* problem;
+  };
+  for (const Case& c : {
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0}\n", "faults[0]", "needs gyroNoiseDegps"},
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: 0}\n", "faults[0]",
+                "above 0"},
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: -1}\n",
+                "faults[0].gyroNoiseDegps", "outside [0, 250]"},
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0, accelNoiseMps2: 21}\n",
+                "faults[0].accelNoiseMps2", "outside [0, 20]"},
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: .inf}\n",
+                "faults[0].gyroNoiseDegps", ""},
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: 1, axis: z}\n",
+                "faults[0].axis", "unknown field"},
+       }) {
+    const LoadResult<Scenario> r =
+        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
+    ASSERT_FALSE(r.ok()) << c.yaml;
+    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
+    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
+    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+  }
+}
+
+TEST(SimFaultsTest, ANoisyImuAddsWhiteNoiseOfItsSigmaOnEveryAxis) {
+  World plain(straight());
+  World noisy(
+      straight("faults:\n  - {kind: imuNoisy, atS: 0, durationS: 2, gyroNoiseDegps: 2, "
+               "accelNoiseMps2: 0.5}\n"));
+  // The sample counts: 131 LSB per deg/s (+-250 deg/s), 1671 LSB per m/s^2 (+-2 g).
+  constexpr int kSamples = 1000;
+  std::array<double, 3> gyroSq{};
+  std::array<double, 3> accelSq{};
+  for (int k = 0; k < kSamples; ++k) {
+    plain.step();
+    noisy.step();
+    const ImuSample a = plain.readImu();
+    const ImuSample b = noisy.readImu();
+    for (std::size_t i = 0; i < 3; ++i) {
+      gyroSq[i] += std::pow(b.gyroLsb[i] - a.gyroLsb[i], 2);
+      accelSq[i] += std::pow(b.accelLsb[i] - a.accelLsb[i], 2);
+    }
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(std::sqrt(gyroSq[i] / kSamples), 2.0 * 131.07, 0.08 * 2.0 * 131.07) << i;
+    EXPECT_NEAR(std::sqrt(accelSq[i] / kSamples), 0.5 * 1670.7, 0.08 * 0.5 * 1670.7) << i;
+  }
+  EXPECT_EQ(plain.readEncoders().counts, noisy.readEncoders().counts) << "no other stream moves";
+  noisy.run(1100);
+  plain.run(1100);
+  EXPECT_FALSE(noisy.isFaultActive(0));
+  const ImuSample a = plain.readImu();
+  const ImuSample b = noisy.readImu();
+  EXPECT_EQ(a.gyroLsb, b.gyroLsb) << "the model's own noise is the same with or without";
+  EXPECT_EQ(a.accelLsb, b.accelLsb);
+}
+
 }  // namespace
 }  // namespace hil::sim
