@@ -254,7 +254,9 @@ void bindWorldEnums(py::module_& m) {
       .value("MotorWeak", sim::FaultKind::MotorWeak)
       .value("WaterSensorOpen", sim::FaultKind::WaterSensorOpen)
       .value("WaterSensorShort", sim::FaultKind::WaterSensorShort)
-      .value("ImuNoisy", sim::FaultKind::ImuNoisy);
+      .value("ImuNoisy", sim::FaultKind::ImuNoisy)
+      .value("RadioDuplication", sim::FaultKind::RadioDuplication)
+      .value("RadioDelay", sim::FaultKind::RadioDelay);
 }
 
 // A fault from add_fault()'s arguments, checked as the scenario loader checks `faults:`.
@@ -304,6 +306,7 @@ sim::FaultSpec faultFromArguments(sim::FaultKind kind, std::optional<double> atS
       break;
     case sim::FaultKind::RadioLoss:
     case sim::FaultKind::RadioCorruption:
+    case sim::FaultKind::RadioDuplication:
       finiteIn("value (probability)", value, 0.0, 1.0);
       break;
     case sim::FaultKind::FlowSurge:
@@ -324,6 +327,7 @@ sim::FaultSpec faultFromArguments(sim::FaultKind kind, std::optional<double> atS
     case sim::FaultKind::WrongRna:
     case sim::FaultKind::RogueReplay:
     case sim::FaultKind::RogueForge:
+    case sim::FaultKind::RadioDelay:
       throw py::value_error(std::string(sim::toString(kind)) +
                             " needs fields add_fault does not take (rna, claimsRna, delayS): "
                             "declare it in the scenario's faults: list");

@@ -535,7 +535,8 @@ std::string report(const Options& options, const sim::Scenario& scenario, uint64
     << ", \"packets_silenced\": " << fc.packetsSilenced
     << ", \"adverts_rewritten\": " << fc.advertsRewritten
     << ", \"rogue_overheard\": " << fc.rogueOverheard << ", \"rogue_sent\": " << fc.rogueSent
-    << "},\n";
+    << ", \"packets_duplicated\": " << fc.packetsDuplicated
+    << ", \"packets_delayed\": " << fc.packetsDelayed << "},\n";
   j << "  \"ground_truth\": " << hil::sil::groundTruthJson(truth) << ",\n";
   j << "  \"link\": {\n";
   j << "    \"frames_to_firmware\": " << link.framesToFirmware << ",\n";

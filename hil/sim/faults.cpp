@@ -12,7 +12,8 @@ constexpr FaultKind kKinds[] = {
     FaultKind::RadioCorruption,  FaultKind::RelayDown,  FaultKind::WrongRna,
     FaultKind::RogueReplay,      FaultKind::RogueForge, FaultKind::FlowSurge,
     FaultKind::MotorStalled,     FaultKind::MotorWeak,  FaultKind::WaterSensorOpen,
-    FaultKind::WaterSensorShort, FaultKind::ImuNoisy};
+    FaultKind::WaterSensorShort, FaultKind::ImuNoisy,   FaultKind::RadioDuplication,
+    FaultKind::RadioDelay};
 
 }  // namespace
 
@@ -52,6 +53,10 @@ const char* toString(FaultKind kind) {
       return "waterSensorShort";
     case FaultKind::ImuNoisy:
       return "imuNoisy";
+    case FaultKind::RadioDuplication:
+      return "radioDuplication";
+    case FaultKind::RadioDelay:
+      return "radioDelay";
   }
   return "?";
 }

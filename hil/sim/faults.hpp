@@ -32,6 +32,10 @@ enum class FaultKind {
   WaterSensorOpen,   ///< water-quality channel `channel`'s ADC input at 0 V (an open sensor line)
   WaterSensorShort,  ///< water-quality channel `channel`'s ADC input at the reference (a short)
   ImuNoisy,  ///< extra white noise on every IMU axis: `value` deg/s (gyro), `accelNoiseMps2`
+  RadioDuplication,  ///< each packet received (`direction`, `rna`) comes twice with probability
+                     ///< `value`
+  RadioDelay,  ///< each packet received (`direction`, `rna`) comes `delayS` late with probability
+               ///< `value`
 };
 
 /// Which receivers a radio fault acts on.
@@ -73,8 +77,9 @@ struct FaultSpec {
   uint16_t rna = 0;
   uint16_t claimedRna = 0;      ///< WrongRna: the RNA advertised
   double accelNoiseMps2 = 0.0;  ///< ImuNoisy: the accelerometer's extra sigma, m/s^2
-  double delayS = 0.0;          ///< RogueReplay, RogueForge: from what was overheard to the send
-  double rssiDbm = -60.0;       ///< RogueReplay, RogueForge: the rogue's power at the robot
+  double delayS = 0.0;  ///< RadioDelay: how late; RogueReplay, RogueForge: from overheard to sent
+                        ///< ///< RogueReplay, RogueForge: from what was overheard to the send
+  double rssiDbm = -60.0;  ///< RogueReplay, RogueForge: the rogue's power at the robot
   Forgery forgery = Forgery::Mac;
   int line = 0;  ///< line in the scenario file, 0 if added by API
 };

@@ -482,6 +482,15 @@ FaultSpec readFault(const YamlFields& f, const YAML::Node& node, const std::stri
     case FaultKind::WaterSensorShort:
       fault.channel = static_cast<int>(f.integer(node, path, "channel", 0, kWaterChannels - 1));
       break;
+    case FaultKind::RadioDuplication:
+      fault.value = f.number(node, path, "duplicateRate", 0.0, 1.0);
+      readRadioScope(f, node, path, rnas, fault);
+      break;
+    case FaultKind::RadioDelay:
+      fault.delayS = f.number(node, path, "delayS", 0.001, 60.0);
+      fault.value = f.numberOr(node, path, "delayRate", 1.0, 0.0, 1.0);
+      readRadioScope(f, node, path, rnas, fault);
+      break;
     case FaultKind::ImuNoisy:
       // Sigmas; the ranges the MPU-6050 measures at all (+-250 deg/s, +-2 g) bound them.
       fault.value = f.numberOr(node, path, "gyroNoiseDegps", 0.0, 0.0, 250.0);

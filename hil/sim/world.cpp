@@ -681,15 +681,31 @@ void World::sendRogue() {
 
 std::vector<ReceivedPacket> World::takePackets(const RadioEndpoint& to) {
   std::vector<ReceivedPacket> packets = radio_->take(to);
-  if (faults_.empty() || packets.empty()) {
+  if (faults_.empty() || (packets.empty() && delayed_.empty())) {
     return packets;
   }
+  // Delayed packets due for this receiver arrive first: they were on the air before these.
+  std::vector<ReceivedPacket> due;
+  for (auto it = delayed_.begin(); it != delayed_.end();) {
+    if (it->to == to && it->dueS <= timeS() + 1e-9) {
+      due.push_back(std::move(it->packet));
+      it = delayed_.erase(it);
+    } else {
+      ++it;
+    }
+  }
   if (to.role != RadioRole::Robot && isRelayDown(to.rna)) {
-    faultCounters_.packetsSilenced += packets.size();
+    faultCounters_.packetsSilenced += packets.size() + due.size();
     return {};
   }
   applyRadioFaults(to, packets);
-  return packets;
+  if (due.empty()) {
+    return packets;
+  }
+  for (ReceivedPacket& p : packets) {
+    due.push_back(std::move(p));
+  }
+  return due;
 }
 
 void World::applyRadioFaults(const RadioEndpoint& to, std::vector<ReceivedPacket>& packets) {
@@ -698,9 +714,12 @@ void World::applyRadioFaults(const RadioEndpoint& to, std::vector<ReceivedPacket
   for (ReceivedPacket& packet : packets) {
     bool isLost = false;
     bool isCorrupted = false;
+    bool isDuplicated = false;
+    double delayS = 0.0;
     for (std::size_t i = 0; i < faults_.size(); ++i) {
       const FaultSpec& f = faults_[i];
-      if ((f.kind != FaultKind::RadioLoss && f.kind != FaultKind::RadioCorruption) ||
+      if ((f.kind != FaultKind::RadioLoss && f.kind != FaultKind::RadioCorruption &&
+           f.kind != FaultKind::RadioDuplication && f.kind != FaultKind::RadioDelay) ||
           !isFaultActive(i)) {
         continue;
       }
@@ -712,6 +731,12 @@ void World::applyRadioFaults(const RadioEndpoint& to, std::vector<ReceivedPacket
       }
       if (f.kind == FaultKind::RadioLoss && faultNoise_.uniform() < f.value) {
         isLost = true;
+      }
+      if (f.kind == FaultKind::RadioDuplication && faultNoise_.uniform() < f.value) {
+        isDuplicated = true;
+      }
+      if (f.kind == FaultKind::RadioDelay && faultNoise_.uniform() < f.value) {
+        delayS = std::max(delayS, f.delayS);
       }
       if (f.kind == FaultKind::RadioCorruption) {
         // Bit errors after the length byte (a corrupt length is the packet engine's to refuse);
@@ -729,9 +754,21 @@ void World::applyRadioFaults(const RadioEndpoint& to, std::vector<ReceivedPacket
     }
     if (isLost) {
       ++faultCounters_.packetsLost;
-    } else {
-      faultCounters_.packetsCorrupted += isCorrupted ? 1 : 0;
-      kept.push_back(std::move(packet));
+      continue;
+    }
+    faultCounters_.packetsCorrupted += isCorrupted ? 1 : 0;
+    // A duplicate is the same frame received again right after it (a repeater's echo, a
+    // retransmission whose ack was lost): the receiver takes both.
+    const int copies = isDuplicated ? 2 : 1;
+    faultCounters_.packetsDuplicated += isDuplicated ? 1 : 0;
+    for (int c = 0; c < copies; ++c) {
+      ReceivedPacket copy = c + 1 < copies ? packet : std::move(packet);
+      if (delayS > 0.0) {
+        ++faultCounters_.packetsDelayed;
+        delayed_.push_back({to, timeS() + delayS, std::move(copy)});
+      } else {
+        kept.push_back(std::move(copy));
+      }
     }
   }
   packets.swap(kept);

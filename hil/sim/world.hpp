@@ -57,12 +57,14 @@ struct StopEvent {
 
 /// What the world's radio and relay faults did (faults.hpp).
 struct FaultCounters {
-  uint64_t packetsSilenced = 0;   ///< relayDown: packets a down node did not send or receive
-  uint64_t packetsLost = 0;       ///< radioLoss: packets taken away from a receiver
-  uint64_t packetsCorrupted = 0;  ///< radioCorruption: packets delivered with flipped bits
-  uint64_t advertsRewritten = 0;  ///< wrongRna: advertisements sent with the claimed RNA
-  uint64_t rogueOverheard = 0;    ///< rogue faults: packets the rogue kept to send later
-  uint64_t rogueSent = 0;         ///< rogue faults: packets the rogue put on the air
+  uint64_t packetsSilenced = 0;    ///< relayDown: packets a down node did not send or receive
+  uint64_t packetsLost = 0;        ///< radioLoss: packets taken away from a receiver
+  uint64_t packetsCorrupted = 0;   ///< radioCorruption: packets delivered with flipped bits
+  uint64_t advertsRewritten = 0;   ///< wrongRna: advertisements sent with the claimed RNA
+  uint64_t rogueOverheard = 0;     ///< rogue faults: packets the rogue kept to send later
+  uint64_t rogueSent = 0;          ///< rogue faults: packets the rogue put on the air
+  uint64_t packetsDuplicated = 0;  ///< radioDuplication: second copies delivered
+  uint64_t packetsDelayed = 0;     ///< radioDelay: packets held back (released or pending)
 };
 
 /// Everything true about the world now (for verdicts, plots and logs; not for the firmware).
@@ -239,7 +241,13 @@ class World {
     std::vector<uint8_t> bytes;
   };
   std::vector<RoguePacket> roguePending_;  // in due order
-  double rogueRssiDbm_ = -60.0;            // of the latest packet the rogue sent
+  struct DelayedPacket {
+    RadioEndpoint to;
+    double dueS;
+    ReceivedPacket packet;
+  };
+  std::vector<DelayedPacket> delayed_;  // radioDelay: in the order they were held back
+  double rogueRssiDbm_ = -60.0;         // of the latest packet the rogue sent
   ImuSample lastImu_{};
   bool hasLastImu_ = false;
   // The encoder counts as reported: they follow the wheels' counts step by step except while a

@@ -109,7 +109,7 @@ def test_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
     with pytest.raises(ValueError, match="flow factor"):
         world.add_fault(hil.FaultKind.FlowSurge, at_s=0, value=11)
     for kind in (hil.FaultKind.RelayDown, hil.FaultKind.WrongRna, hil.FaultKind.RogueReplay,
-                 hil.FaultKind.RogueForge):
+                 hil.FaultKind.RogueForge, hil.FaultKind.RadioDelay):
         with pytest.raises(ValueError, match="declare it in the scenario"):
             world.add_fault(kind, at_s=0)
     assert world.add_fault(hil.FaultKind.FlowSurge, at_s=0, value=2.0) == 1
@@ -121,6 +121,12 @@ def test_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
         world.add_fault(hil.FaultKind.MotorStalled, at_s=0, wheel=-1)
     with pytest.raises(IndexError):
         world.add_fault(hil.FaultKind.WaterSensorOpen, at_s=0, channel=5)
+    with pytest.raises(ValueError, match="noise sigma"):
+        world.add_fault(hil.FaultKind.ImuNoisy, at_s=0)
+    with pytest.raises(ValueError, match="probability"):
+        world.add_fault(hil.FaultKind.RadioDuplication, at_s=0, value=-0.5)
+    with pytest.raises(ValueError, match="noise sigma"):
+        world.add_fault(hil.FaultKind.ImuNoisy, at_s=0, value=math.inf)
 
 
 def test_motor_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
@@ -151,3 +157,16 @@ def test_water_sensor_faults_through_the_module(hil: ModuleType, straight: Any) 
     p, f = plain.read_water_quality_adc(), faulty.read_water_quality_adc()
     assert f[2] <= 1 and f[4] >= 1022
     assert [f[i] for i in (0, 1, 3)] == [p[i] for i in (0, 1, 3)]
+
+
+def test_a_noisy_imu_through_the_module(hil: ModuleType, straight: Any) -> None:
+    """ImuNoisy adds its sigma (deg/s on the gyro, m/s^2 on the accelerometer) on every axis."""
+    plain, noisy = hil.World(straight, 1), hil.World(straight, 1)
+    assert noisy.add_fault(hil.FaultKind.ImuNoisy, at_s=0, value=2.0) == 0
+    gyro_sq = 0.0
+    for _ in range(400):
+        plain.run(1)
+        noisy.run(1)
+        a, b = plain.read_imu(), noisy.read_imu()
+        gyro_sq += (b.gyro_lsb[2] - a.gyro_lsb[2]) ** 2
+    assert 0.85 * 262 < math.sqrt(gyro_sq / 400) < 1.15 * 262  # 2 deg/s x 131 LSB

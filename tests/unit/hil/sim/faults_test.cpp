@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -704,6 +705,102 @@ TEST(SimFaultsTest, ANoisyImuAddsWhiteNoiseOfItsSigmaOnEveryAxis) {
   const ImuSample b = noisy.readImu();
   EXPECT_EQ(a.gyroLsb, b.gyroLsb) << "the model's own noise is the same with or without";
   EXPECT_EQ(a.accelLsb, b.accelLsb);
+}
+
+TEST(SimFaultsTest, LoaderReadsAndRefusesRadioDuplicationAndDelay) {
+  const Scenario sc = straight(R"(faults:
+  - {kind: radioDuplication, atS: 0, duplicateRate: 0.3, direction: both}
+  - {kind: radioDelay, atS: 1, delayS: 0.2}
+  - {kind: radioDelay, atS: 1, delayS: 0.5, delayRate: 0.25, direction: toRelay, rna: 1}
+)");
+  ASSERT_EQ(sc.faults.size(), 3U);
+  EXPECT_EQ(sc.faults[0].kind, FaultKind::RadioDuplication);
+  EXPECT_EQ(sc.faults[0].value, 0.3);
+  EXPECT_EQ(sc.faults[0].direction, RadioDirection::Both);
+  EXPECT_EQ(sc.faults[1].kind, FaultKind::RadioDelay);
+  EXPECT_EQ(sc.faults[1].delayS, 0.2);
+  EXPECT_EQ(sc.faults[1].value, 1.0) << "every packet by default";
+  EXPECT_EQ(sc.faults[1].direction, RadioDirection::ToRobot);
+  EXPECT_EQ(sc.faults[2].value, 0.25);
+  EXPECT_EQ(sc.faults[2].rna, 1);
+  struct Case {
+    const char* yaml;
+    const char* field;
+    const char* problem;
+  };
+  for (const Case& c : {
+           Case{"faults:\n  - {kind: radioDuplication, atS: 0}\n", "faults[0].duplicateRate",
+                "missing"},
+           Case{"faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 1.1}\n",
+                "faults[0].duplicateRate", "outside [0, 1]"},
+           Case{"faults:\n  - {kind: radioDelay, atS: 0}\n", "faults[0].delayS", "missing"},
+           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 0}\n", "faults[0].delayS",
+                "outside [0.001, 60]"},
+           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: .nan}\n", "faults[0].delayS", ""},
+           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 1, delayRate: 2}\n",
+                "faults[0].delayRate", "outside [0, 1]"},
+           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 1, rna: 4}\n", "faults[0].rna",
+                "no relay node has RNA 4"},
+           Case{"faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 1, delayS: 1}\n",
+                "faults[0].delayS", "unknown field"},
+       }) {
+    const LoadResult<Scenario> r =
+        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
+    ASSERT_FALSE(r.ok()) << c.yaml;
+    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
+    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
+    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+  }
+}
+
+TEST(SimFaultsTest, RadioDuplicationDeliversItsShareOfPacketsTwice) {
+  World world(straight("faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 0.5}\n"));
+  const int heard = packetsHeard(world, 200);
+  EXPECT_NEAR(heard, 300, 30) << "200 packets, about half of them twice";
+  EXPECT_EQ(static_cast<int>(world.groundTruth().faults.packetsDuplicated), heard - 200);
+  World all(straight("faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 1}\n"));
+  const std::vector<uint8_t> fifo = {3, 7, 8, 9};
+  all.transmit(World::advertiser(1), fifo);
+  all.run(20);
+  const std::vector<ReceivedPacket> got = all.takePackets(World::robotRadio());
+  ASSERT_EQ(got.size(), 2U);
+  EXPECT_EQ(got[0].bytes, fifo);
+  EXPECT_EQ(got[1].bytes, fifo);
+  EXPECT_EQ(packetsToRelay(all, 20), 20) << "by default only the robot's receiver";
+}
+
+TEST(SimFaultsTest, RadioDelayHoldsPacketsBackForItsDelayAndReordersThem) {
+  World world(straight("faults:\n  - {kind: radioDelay, atS: 0, delayS: 0.05}\n"));
+  const std::vector<uint8_t> first = {3, 1, 1, 1};
+  world.transmit(World::advertiser(1), first);
+  world.run(20);
+  EXPECT_TRUE(world.takePackets(World::robotRadio()).empty()) << "held back when taken";
+  world.run(45);
+  EXPECT_TRUE(world.takePackets(World::robotRadio()).empty()) << "45 ms after: not yet";
+  world.run(5);
+  const std::vector<ReceivedPacket> late = world.takePackets(World::robotRadio());
+  ASSERT_EQ(late.size(), 1U) << "50 ms after the take that would have had it";
+  EXPECT_EQ(late[0].bytes, first);
+  EXPECT_EQ(world.groundTruth().faults.packetsDelayed, 1U);
+  // Half delayed: some packets overtake earlier ones.
+  World half(straight(
+      "faults:\n  - {kind: radioDelay, atS: 0, delayS: 0.1, delayRate: 0.5, direction: both}\n"));
+  std::vector<uint8_t> order;
+  for (uint8_t i = 0; i < 40; ++i) {
+    half.transmit(World::advertiser(1), {3, i, i, i});
+    half.run(20);
+    for (const ReceivedPacket& p : half.takePackets(World::robotRadio())) {
+      order.push_back(p.bytes[1]);
+    }
+  }
+  half.run(200);
+  for (const ReceivedPacket& p : half.takePackets(World::robotRadio())) {
+    order.push_back(p.bytes[1]);
+  }
+  EXPECT_EQ(order.size(), 40U) << "every packet arrives, once";
+  EXPECT_FALSE(std::is_sorted(order.begin(), order.end())) << "late ones come out of order";
+  std::sort(order.begin(), order.end());
+  EXPECT_EQ(std::adjacent_find(order.begin(), order.end()), order.end());
 }
 
 }  // namespace

@@ -1,0 +1,86 @@
+"""Radio duplication and delay in the SIL mission (hil/scenarios/mission-faults-duplication.yaml,
+mission-faults-delay.yaml): the world delivers packets twice or late (and so out of order) to the
+robot and to the relay nodes' AAT and DET, through their CC1200 fakes' RX FIFOs. The session must
+deliver each measurement exactly once (docs/radio-session.md, "Exactly once"): every sample
+taken delivered, none uplinked twice, none lost without a report; a command received twice is
+carried out once."""
+# SPDX-License-Identifier: Apache-2.0
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+SIL = ROOT / "build" / "host" / "hil" / "sil" / "pipenav-sil"
+SCENARIOS = ROOT / "hil" / "scenarios"
+SEEDS = [3, 4, 5]  # the clean mission passes on them (test_mission_faults.py)
+NAV_DONE = 11
+
+
+def run_mission(tmp_path: Path, name: str, seed: int) -> tuple[int, dict]:
+    if not SIL.exists():
+        pytest.fail(f"{SIL} is missing: run scripts/build host", pytrace=False)
+    report = tmp_path / f"{name}-{seed}.json"
+    done = subprocess.run([str(SIL), str(SCENARIOS / f"mission-faults-{name}.yaml"), "--mission",
+                           "--seed", str(seed), "--json", str(report), "--console", "/dev/null"],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode in (0, 1), done.stderr
+    return done.returncode, json.loads(report.read_text())
+
+
+@pytest.mark.parametrize("name", ["duplication", "delay"])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_each_measurement_is_delivered_exactly_once_through_duplicates_and_delays(
+        tmp_path, name, seed):
+    code, r = run_mission(tmp_path, name, seed)
+    assert code == 0 and r["result"] == "pass", r["failures"]
+    assert r["mission_outcome"] == "completed" and r["navigator_state"] == NAV_DONE
+    assert r["relay_nodes_visited"] == r["relay_nodes_planned"] == 4
+    # Exactly once: all four samples delivered, none uplinked a second time, none held or lost.
+    assert r["samples_taken"] == 4 and r["samples_delivered"] == 4
+    assert r["duplicates_delivered"] == 0
+    assert r["samples_lost_unreported"] == 0 and r["samples_held"] == 0
+    assert r["uplink_lines_malformed"] == 0
+    # A command that came twice is recognised and carried out once, never refused as a replay
+    # of a genuine node and never turned twice.
+    verdicts = r["command_verdicts"]
+    assert verdicts["replayed"] == 0 and verdicts["forged"] == 0 and verdicts["altered"] == 0
+    assert r["commands_refused"] == 0
+    assert r["turns_completed"] == 4
+    faults = r["faults"]
+    if name == "duplication":
+        assert faults["packets_duplicated"] > 500, "the duplication acted"
+        assert faults["packets_delayed"] == 0
+    else:
+        assert faults["packets_delayed"] > 1000, "the delay acted"
+        assert faults["packets_duplicated"] == 0
+        # Late acks make the robot send data again: the relay nodes see it twice and uplink it
+        # once (`dup`), which is what exactly-once rests on.
+        assert r["robot_session"]["retransmissions"] >= 1
+
+
+def test_a_bad_duplication_or_delay_is_refused_with_its_file_and_line(tmp_path):
+    base = (SCENARIOS / "mission-faults-clean.yaml").read_text()
+    for fault, message in [
+            ("{kind: radioDuplication, atS: 0, duplicateRate: 2}",
+             "faults[0].duplicateRate: value 2"),
+            ("{kind: radioDuplication, atS: 0}", "faults[0].duplicateRate"),
+            ("{kind: radioDelay, atS: 0}", "faults[0].delayS"),
+            ("{kind: radioDelay, atS: 0, delayS: 0}", "faults[0].delayS: value 0"),
+            ("{kind: radioDelay, atS: 0, delayS: 61}", "faults[0].delayS: value 61"),
+            ("{kind: radioDelay, atS: 0, delayS: 1, delayRate: -0.1}", "faults[0].delayRate"),
+            ("{kind: radioDelay, atS: 0, delayS: 1, rna: 9}",
+             "faults[0].rna: no relay node has RNA 9"),
+            ("{kind: radioDelay, atS: 0, delayS: 1, duplicateRate: 0.1}",
+             "faults[0].duplicateRate: unknown field"),
+    ]:
+        scenario = tmp_path / "bad.yaml"
+        scenario.write_text(base + f"faults:\n  - {fault}\n")
+        line = len(base.splitlines()) + 2
+        done = subprocess.run([str(SIL), str(scenario), "--mission"], capture_output=True,
+                              text=True, timeout=30)
+        assert done.returncode == 2, done.stderr
+        assert f"bad.yaml:{line}:" in done.stderr and message in done.stderr, done.stderr
