@@ -50,6 +50,9 @@ def test_each_measurement_is_delivered_exactly_once_through_duplicates_and_delay
     assert verdicts["replayed"] == 0 and verdicts["forged"] == 0 and verdicts["altered"] == 0
     assert r["commands_refused"] == 0
     assert r["turns_completed"] == 4
+    # The robot did get commands twice (a duplicated one, or a node's answer to a Done that came
+    # again late) and ignored the second: measured 1-2 per run duplicated, 5-8 delayed.
+    assert verdicts["duplicates"] >= 1, verdicts
     faults = r["faults"]
     if name == "duplication":
         assert faults["packets_duplicated"] > 500, "the duplication acted"
