@@ -7,10 +7,13 @@ namespace hil::sim {
 namespace {
 
 constexpr FaultKind kKinds[] = {
-    FaultKind::ImuStuck,        FaultKind::ImuBias,    FaultKind::EncoderStuck,
-    FaultKind::EncoderReversed, FaultKind::BatterySag, FaultKind::RadioLoss,
-    FaultKind::RadioCorruption, FaultKind::RelayDown,  FaultKind::WrongRna,
-    FaultKind::RogueReplay,     FaultKind::RogueForge, FaultKind::FlowSurge};
+    FaultKind::ImuStuck,         FaultKind::ImuBias,    FaultKind::EncoderStuck,
+    FaultKind::EncoderReversed,  FaultKind::BatterySag, FaultKind::RadioLoss,
+    FaultKind::RadioCorruption,  FaultKind::RelayDown,  FaultKind::WrongRna,
+    FaultKind::RogueReplay,      FaultKind::RogueForge, FaultKind::FlowSurge,
+    FaultKind::MotorStalled,     FaultKind::MotorWeak,  FaultKind::WaterSensorOpen,
+    FaultKind::WaterSensorShort, FaultKind::ImuNoisy,   FaultKind::RadioDuplication,
+    FaultKind::RadioDelay};
 
 }  // namespace
 
@@ -40,6 +43,20 @@ const char* toString(FaultKind kind) {
       return "rogueForge";
     case FaultKind::FlowSurge:
       return "flowSurge";
+    case FaultKind::MotorStalled:
+      return "motorStalled";
+    case FaultKind::MotorWeak:
+      return "motorWeak";
+    case FaultKind::WaterSensorOpen:
+      return "waterSensorOpen";
+    case FaultKind::WaterSensorShort:
+      return "waterSensorShort";
+    case FaultKind::ImuNoisy:
+      return "imuNoisy";
+    case FaultKind::RadioDuplication:
+      return "radioDuplication";
+    case FaultKind::RadioDelay:
+      return "radioDelay";
   }
   return "?";
 }

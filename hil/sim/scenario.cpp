@@ -471,6 +471,34 @@ FaultSpec readFault(const YamlFields& f, const YAML::Node& node, const std::stri
     case FaultKind::FlowSurge:
       fault.value = f.number(node, path, "flowFactor", 0.0, 10.0);
       break;
+    case FaultKind::MotorStalled:
+      fault.wheel = static_cast<int>(f.integer(node, path, "wheel", 0, kWheels - 1));
+      break;
+    case FaultKind::MotorWeak:
+      fault.wheel = static_cast<int>(f.integer(node, path, "wheel", 0, kWheels - 1));
+      fault.value = f.number(node, path, "torqueFactor", 0.0, 1.0);
+      break;
+    case FaultKind::WaterSensorOpen:
+    case FaultKind::WaterSensorShort:
+      fault.channel = static_cast<int>(f.integer(node, path, "channel", 0, kWaterChannels - 1));
+      break;
+    case FaultKind::RadioDuplication:
+      fault.value = f.number(node, path, "duplicateRate", 0.0, 1.0);
+      readRadioScope(f, node, path, rnas, fault);
+      break;
+    case FaultKind::RadioDelay:
+      fault.delayS = f.number(node, path, "delayS", 0.001, 60.0);
+      fault.value = f.numberOr(node, path, "delayRate", 1.0, 0.0, 1.0);
+      readRadioScope(f, node, path, rnas, fault);
+      break;
+    case FaultKind::ImuNoisy:
+      // Sigmas; the ranges the MPU-6050 measures at all (+-250 deg/s, +-2 g) bound them.
+      fault.value = f.numberOr(node, path, "gyroNoiseDegps", 0.0, 0.0, 250.0);
+      fault.accelNoiseMps2 = f.numberOr(node, path, "accelNoiseMps2", 0.0, 0.0, 20.0);
+      if (fault.value == 0.0 && fault.accelNoiseMps2 == 0.0) {
+        f.fail(node, path, "an imuNoisy fault needs gyroNoiseDegps or accelNoiseMps2 above 0");
+      }
+      break;
   }
   return fault;
 }

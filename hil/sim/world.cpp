@@ -99,7 +99,8 @@ World::World(const Scenario& scenario, uint64_t seed)
       radio_(std::make_unique<RadioMedium>(channel_, relayEndpoints(scenario_.network), seed)),
       adcNoise_(seed, NoiseStream::Adc),
       rangeNoise_(seed, NoiseStream::Rangefinder),
-      faultNoise_(seed, NoiseStream::Fault) {
+      faultNoise_(seed, NoiseStream::Fault),
+      imuFaultNoise_(seed, NoiseStream::ImuFault) {
   for (const FaultSpec& fault : scenario_.faults) {
     addFault(fault);
   }
@@ -179,6 +180,24 @@ void World::updateEnvironment() {
   env.blockForward = routeDistanceM_ >= endM - 1e-9;
   env.blockBackward = routeDistanceM_ <= 1e-9;
   env.jammed = jammed_;
+  for (int i = 0; i < kWheels; ++i) {
+    const auto w = static_cast<std::size_t>(i);
+    env.wheelHeld[w] = false;
+    env.torqueFactor[w] = 1.0;
+  }
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultSpec& f = faults_[i];
+    if ((f.kind != FaultKind::MotorStalled && f.kind != FaultKind::MotorWeak) ||
+        !isFaultActive(i)) {
+      continue;
+    }
+    const auto w = static_cast<std::size_t>(f.wheel);
+    if (f.kind == FaultKind::MotorStalled) {
+      env.wheelHeld[w] = true;
+    } else {
+      env.torqueFactor[w] *= f.value;
+    }
+  }
 }
 
 void World::step() {
@@ -463,6 +482,20 @@ ImuSample World::readImu() {
       const double lsb = static_cast<double>(axis) + faults_[i].value * 131.0;
       axis = static_cast<int16_t>(std::clamp(std::nearbyint(lsb), -32768.0, 32767.0));
     }
+    if (faults_[i].kind == FaultKind::ImuNoisy && isFaultActive(i)) {
+      const double gyroLsbPerDegps = 32768.0 / scenario_.robot.imu.gyroRangeDps;
+      const double accelLsbPerMps2 = 32768.0 / (scenario_.robot.imu.accelRangeG * 9.80665);
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double gyro =
+            sample.gyroLsb[a] + imuFaultNoise_.gaussian(faults_[i].value) * gyroLsbPerDegps;
+        const double accel = sample.accelLsb[a] +
+                             imuFaultNoise_.gaussian(faults_[i].accelNoiseMps2) * accelLsbPerMps2;
+        sample.gyroLsb[a] =
+            static_cast<int16_t>(std::clamp(std::nearbyint(gyro), -32768.0, 32767.0));
+        sample.accelLsb[a] =
+            static_cast<int16_t>(std::clamp(std::nearbyint(accel), -32768.0, 32767.0));
+      }
+    }
   }
   lastImu_ = sample;
   hasLastImu_ = true;
@@ -535,8 +568,19 @@ std::optional<RangeSample> World::readRangefinder() {
 
 std::array<uint16_t, kWaterChannels> World::readWaterQualityAdc() {
   std::array<uint16_t, kWaterChannels> out{};
+  std::array<double, kWaterChannels> inputV = water_.outputV();
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultSpec& f = faults_[i];
+    if ((f.kind == FaultKind::WaterSensorOpen || f.kind == FaultKind::WaterSensorShort) &&
+        isFaultActive(i)) {
+      // The ADC input itself: an open line pulled to ground, or shorted to the reference.
+      inputV[static_cast<std::size_t>(f.channel)] =
+          f.kind == FaultKind::WaterSensorOpen ? 0.0 : scenario_.robot.adc.referenceV;
+    }
+  }
   for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i] = adcCounts(water_.outputV()[i], scenario_.robot.adc, adcNoise_);
+    // Every channel draws its noise, faulty or not, so the other channels' draws are unchanged.
+    out[i] = adcCounts(inputV[i], scenario_.robot.adc, adcNoise_);
   }
   return out;
 }
@@ -637,15 +681,31 @@ void World::sendRogue() {
 
 std::vector<ReceivedPacket> World::takePackets(const RadioEndpoint& to) {
   std::vector<ReceivedPacket> packets = radio_->take(to);
-  if (faults_.empty() || packets.empty()) {
+  if (faults_.empty() || (packets.empty() && delayed_.empty())) {
     return packets;
   }
+  // Delayed packets due for this receiver arrive first: they were on the air before these.
+  std::vector<ReceivedPacket> due;
+  for (auto it = delayed_.begin(); it != delayed_.end();) {
+    if (it->to == to && it->dueS <= timeS() + 1e-9) {
+      due.push_back(std::move(it->packet));
+      it = delayed_.erase(it);
+    } else {
+      ++it;
+    }
+  }
   if (to.role != RadioRole::Robot && isRelayDown(to.rna)) {
-    faultCounters_.packetsSilenced += packets.size();
+    faultCounters_.packetsSilenced += packets.size() + due.size();
     return {};
   }
   applyRadioFaults(to, packets);
-  return packets;
+  if (due.empty()) {
+    return packets;
+  }
+  for (ReceivedPacket& p : packets) {
+    due.push_back(std::move(p));
+  }
+  return due;
 }
 
 void World::applyRadioFaults(const RadioEndpoint& to, std::vector<ReceivedPacket>& packets) {
@@ -654,9 +714,12 @@ void World::applyRadioFaults(const RadioEndpoint& to, std::vector<ReceivedPacket
   for (ReceivedPacket& packet : packets) {
     bool isLost = false;
     bool isCorrupted = false;
+    bool isDuplicated = false;
+    double delayS = 0.0;
     for (std::size_t i = 0; i < faults_.size(); ++i) {
       const FaultSpec& f = faults_[i];
-      if ((f.kind != FaultKind::RadioLoss && f.kind != FaultKind::RadioCorruption) ||
+      if ((f.kind != FaultKind::RadioLoss && f.kind != FaultKind::RadioCorruption &&
+           f.kind != FaultKind::RadioDuplication && f.kind != FaultKind::RadioDelay) ||
           !isFaultActive(i)) {
         continue;
       }
@@ -668,6 +731,12 @@ void World::applyRadioFaults(const RadioEndpoint& to, std::vector<ReceivedPacket
       }
       if (f.kind == FaultKind::RadioLoss && faultNoise_.uniform() < f.value) {
         isLost = true;
+      }
+      if (f.kind == FaultKind::RadioDuplication && faultNoise_.uniform() < f.value) {
+        isDuplicated = true;
+      }
+      if (f.kind == FaultKind::RadioDelay && faultNoise_.uniform() < f.value) {
+        delayS = std::max(delayS, f.delayS);
       }
       if (f.kind == FaultKind::RadioCorruption) {
         // Bit errors after the length byte (a corrupt length is the packet engine's to refuse);
@@ -685,9 +754,21 @@ void World::applyRadioFaults(const RadioEndpoint& to, std::vector<ReceivedPacket
     }
     if (isLost) {
       ++faultCounters_.packetsLost;
-    } else {
-      faultCounters_.packetsCorrupted += isCorrupted ? 1 : 0;
-      kept.push_back(std::move(packet));
+      continue;
+    }
+    faultCounters_.packetsCorrupted += isCorrupted ? 1 : 0;
+    // A duplicate is the same frame received again right after it (a repeater's echo, a
+    // retransmission whose ack was lost): the receiver takes both.
+    const int copies = isDuplicated ? 2 : 1;
+    faultCounters_.packetsDuplicated += isDuplicated ? 1 : 0;
+    for (int c = 0; c < copies; ++c) {
+      ReceivedPacket copy = c + 1 < copies ? packet : std::move(packet);
+      if (delayS > 0.0) {
+        ++faultCounters_.packetsDelayed;
+        delayed_.push_back({to, timeS() + delayS, std::move(copy)});
+      } else {
+        kept.push_back(std::move(copy));
+      }
     }
   }
   packets.swap(kept);

@@ -26,7 +26,7 @@ FAULT_AT_S = 8.0
 
 
 def run_with_faults(tmp_path: Path, faults: str, base: Path = BENCH,
-                    seconds: float = 5) -> tuple[dict, str, list[dict]]:
+                    seconds: float = 5, seed: int | None = None) -> tuple[dict, str, list[dict]]:
     if not SIL.exists():
         pytest.fail(f"{SIL} is missing: run scripts/build host", pytrace=False)
     scenario = tmp_path / "faulty.yaml"
@@ -35,7 +35,7 @@ def run_with_faults(tmp_path: Path, faults: str, base: Path = BENCH,
     console = tmp_path / "console.log"
     proc = subprocess.run(
         [str(SIL), str(scenario), "--seconds", str(seconds), "--json", str(report), "--console",
-         str(console), "--csv", str(tmp_path)],
+         str(console), "--csv", str(tmp_path)] + ([] if seed is None else ["--seed", str(seed)]),
         capture_output=True, text=True, timeout=60, cwd=ROOT,
     )
     assert proc.returncode in (0, 1), proc.stderr
@@ -144,3 +144,127 @@ def test_an_imu_frozen_before_a_bend_stops_the_turn_instead_of_jamming(tmp_path)
     stopped = disarmed_from_s(rows, 5.0)
     turn_at = next(float(r["time_s"]) for r in rows if r["turn_rotation_deg"] != "")
     assert stopped is not None and 0.0 <= stopped - turn_at <= 1.0, (turn_at, stopped)
+
+
+# Motor faults act on the plant (a held wheel, a gearbox passing a share of the torque), not on
+# a sensor: what the firmware sees of them is the encoders and the IMU responding to the body.
+SEEDS = [1, 2, 3]
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "firmware gap (apps/robot/control/health_monitor.hpp, checkEncoder): a held driven wheel "
+    "slides on the wall and pivots the body (phi 1.4 -> 25 deg in 0.6 s); the tilt-rate "
+    "correction then explains the wheel's zero count (corrected wheel 3-5 rad/s, at least half "
+    "the median), so neither EncoderStalled nor Jammed (the other wheels turn) trips and the "
+    "body jams at 30 deg 0.67-0.75 s after the stall with the bridges armed, fault=0"))
+@pytest.mark.parametrize("wheel", [0, 1])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_a_stalled_motor_stops_the_robot_before_it_jams(tmp_path, wheel, seed):
+    # docs/control.md, "Failsafes": a driven wheel that shows no count is a broken encoder or a
+    # stalled motor after 0.24 s (code 3); the robot must be held, not wedged.
+    faults = f"faults:\n  - {{kind: motorStalled, wheel: {wheel}, atS: {FAULT_AT_S}}}\n"
+    report, console, rows = run_with_faults(tmp_path, faults, DRIVING, seconds=FAULT_AT_S + 6,
+                                            seed=seed)
+    assert not report["ground_truth"]["jammed"], "the held wheel pivoted the body into the wall"
+    assert " motors=disarmed phase=0 fault=3 " in last_devices(console), last_devices(console)
+    stopped = disarmed_from_s(rows, FAULT_AT_S)
+    assert stopped is not None and stopped - FAULT_AT_S <= 0.5, stopped
+
+
+@pytest.mark.parametrize("factor", [0.0, 0.3])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_a_weak_driving_motor_is_made_up_by_the_speed_loop(tmp_path, factor, seed):
+    # Wheel 0 carries the drive in the dry pipe (duty 0.35; wheels 1 and 2 near 0). With its
+    # gearbox passing 30 % or none of the torque the wheel still rolls with the body, so the
+    # encoders show nothing wrong; the speed PIDs raise the other wheels' duties and the robot
+    # keeps its 0.2 m/s with no fault: no failsafe is due, and none trips.
+    faults = (f"faults:\n  - {{kind: motorWeak, wheel: 0, torqueFactor: {factor}, "
+              f"atS: {FAULT_AT_S}}}\n")
+    report, console, rows = run_with_faults(tmp_path, faults, DRIVING, seconds=FAULT_AT_S + 6,
+                                            seed=seed)
+    assert " motors=armed phase=1 fault=0 " in last_devices(console), last_devices(console)
+    assert not report["ground_truth"]["jammed"]
+    late = [float(r["speed_mps"]) for r in rows if float(r["time_s"]) >= FAULT_AT_S + 3]
+    assert sum(late) / len(late) == pytest.approx(0.2, abs=0.02)
+    # The fault did act: the same speed takes more duty (the weak wheel's own PID raises it, and
+    # with no torque at all the other wheels carry the drive).
+    def total_duty(rs: list[dict]) -> float:
+        return sum(abs(float(r[f"duty{i}"])) for r in rs for i in range(3)) / len(rs)
+    before = [r for r in rows if FAULT_AT_S - 2 <= float(r["time_s"]) < FAULT_AT_S]
+    after = [r for r in rows if float(r["time_s"]) >= FAULT_AT_S + 3]
+    assert total_duty(after) > total_duty(before) + 0.1, (total_duty(before), total_duty(after))
+
+
+# Water sensor faults act on the ADC inputs of the water-quality channels (the sensor's own output
+# is unchanged). A mission takes the samples: the mission-faults network with the documented
+# default water (docs/world-model.md: pH 7.6, 0.8 mg/L Cl, 1 NTU, 450 uS/cm, 14 degC), which
+# every channel reads in range without a fault (flags=0).
+MISSION = ROOT / "hil" / "scenarios" / "mission-faults-clean.yaml"
+DEFAULT_WATER = "waterQualityV: [2.39, 0.90, 4.197, 1.90, 0.64]"
+WATER_NAMES = ["ph", "cl_mgl", "turb_ntu", "cond_uscm", "temp_c"]
+
+
+def run_mission_with_faults(tmp_path: Path, faults: str, seed: int) -> tuple[dict, str, list[dict]]:
+    text = re.sub(r"^waterQualityV:.*$", DEFAULT_WATER, MISSION.read_text(), flags=re.M)
+    scenario = tmp_path / "water.yaml"
+    scenario.write_text(text + faults)
+    report, console, log = (tmp_path / n for n in ("report.json", "console.log", "sil.log"))
+    proc = subprocess.run(
+        [str(SIL), str(scenario), "--mission", "--seed", str(seed), "--json", str(report),
+         "--console", str(console), "--log", str(log)],
+        capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert proc.returncode in (0, 1), proc.stderr
+    records = [dict(f.split("=", 1) for f in line.split("PNU1 ", 1)[1].split())
+               for line in log.read_text().splitlines() if "PNU1 " in line and " ev=data " in line]
+    return json.loads(report.read_text()), console.read_text(), records
+
+
+@pytest.mark.parametrize("kind,channel", [("waterSensorOpen", 1), ("waterSensorShort", 3)])
+@pytest.mark.parametrize("seed", [3, 4, 5])
+def test_a_water_sensor_open_or_short_is_flagged_in_every_record(tmp_path, kind, channel, seed):
+    faults = f"faults:\n  - {{kind: {kind}, channel: {channel}, atS: 0}}\n"
+    report, console, records = run_mission_with_faults(tmp_path, faults, seed)
+    # The mission itself is not a water sensor's business: it completes as without the fault.
+    assert report["mission_outcome"] == "completed", report["failures"]
+    assert report["samples_delivered"] == report["samples_taken"] >= 3
+    assert len(records) == report["samples_delivered"]
+    for record in records:
+        # Flagged (bit `channel` of the data packet's flags: sensor failed), never a plausible
+        # value passed off as a measurement; the other four channels are in range and unflagged.
+        assert int(record["flags"]) == 1 << channel, record
+        milli = [int(record[f"s{i}_milli"]) for i in range(5)]
+        assert 7000 <= milli[0] <= 8200 and 300000 <= milli[3] <= 600000 or channel == 3, milli
+        assert 500 <= milli[1] <= 1100 or channel == 1, milli
+    # The status line names the channel saturated (an ADC at 0 or at full scale) and shows values
+    # on the others.
+    water = [line for line in console.splitlines() if line.startswith("water ")][-1]
+    fields = dict(f.split("=", 1) for f in water.split()[1:])
+    assert fields[WATER_NAMES[channel]] == "sat", water
+    for i, name in enumerate(WATER_NAMES):
+        if i != channel:
+            float(fields[name].rstrip("!"))
+            assert not fields[name].endswith("!"), water
+
+
+# A noisy IMU (the world's imuNoisy: extra white noise on every axis, from 0 s, through the
+# MPU-6050 fake's registers) in the 90-degree bend. "Moderate": 1 deg/s on the gyro (30 times
+# the chip's own 0.034 deg/s), 0.3 m/s^2 on the accelerometer. The defined outcome: the bend is
+# passed, or the firmware flags the IMU and holds the robot. Measured (docs/world-model.md):
+# no fault on any seed, the bend passed on seeds 1, 3, 5 and misaligned on 2 and 4.
+NOISY_MISALIGNS = ("firmware gap: no IMU noise check and the turn's rotation feedback takes "
+                   "the noise; seed 2 misaligned (rotation error 4.7 deg, tilt 6.5 deg), seed 4 "
+                   "(-4.0 deg, 5.7 deg) with fault=0; both pass without the fault")
+
+
+@pytest.mark.parametrize("seed", [1, pytest.param(2, marks=pytest.mark.xfail(
+    strict=True, reason=NOISY_MISALIGNS)), 3, pytest.param(4, marks=pytest.mark.xfail(
+        strict=True, reason=NOISY_MISALIGNS)), 5])
+def test_a_moderately_noisy_imu_still_gets_through_a_bend_or_is_flagged(tmp_path, seed):
+    report, console, rows = run_with_faults(
+        tmp_path, "faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: 1, accelNoiseMps2: 0.3}\n",
+        BEND, seconds=20, seed=seed)
+    devices = last_devices(console)
+    flagged = " motors=disarmed phase=0 " in devices and " fault=0 " not in devices
+    turns = report["control"]["turns"]
+    assert flagged or (len(turns) == 1 and turns[0]["outcome"] == "succeeded"), (devices, turns)
+    assert not report["ground_truth"]["jammed"]

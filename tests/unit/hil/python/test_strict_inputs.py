@@ -109,7 +109,64 @@ def test_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
     with pytest.raises(ValueError, match="flow factor"):
         world.add_fault(hil.FaultKind.FlowSurge, at_s=0, value=11)
     for kind in (hil.FaultKind.RelayDown, hil.FaultKind.WrongRna, hil.FaultKind.RogueReplay,
-                 hil.FaultKind.RogueForge):
+                 hil.FaultKind.RogueForge, hil.FaultKind.RadioDelay):
         with pytest.raises(ValueError, match="declare it in the scenario"):
             world.add_fault(kind, at_s=0)
     assert world.add_fault(hil.FaultKind.FlowSurge, at_s=0, value=2.0) == 1
+    with pytest.raises(ValueError, match="torque factor"):
+        world.add_fault(hil.FaultKind.MotorWeak, at_s=0, wheel=1, value=1.5)
+    with pytest.raises(ValueError, match="torque factor"):
+        world.add_fault(hil.FaultKind.MotorWeak, at_s=0, wheel=1, value=math.nan)
+    with pytest.raises(IndexError):
+        world.add_fault(hil.FaultKind.MotorStalled, at_s=0, wheel=-1)
+    with pytest.raises(IndexError):
+        world.add_fault(hil.FaultKind.WaterSensorOpen, at_s=0, channel=5)
+    with pytest.raises(ValueError, match="noise sigma"):
+        world.add_fault(hil.FaultKind.ImuNoisy, at_s=0)
+    with pytest.raises(ValueError, match="probability"):
+        world.add_fault(hil.FaultKind.RadioDuplication, at_s=0, value=-0.5)
+    with pytest.raises(ValueError, match="noise sigma"):
+        world.add_fault(hil.FaultKind.ImuNoisy, at_s=0, value=math.inf)
+
+
+def test_motor_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
+    """A stalled motor holds its wheel (its encoder stops); a weak one slows the robot."""
+    plain, stalled, weak = (hil.World(straight, 1) for _ in range(3))
+    assert stalled.add_fault(hil.FaultKind.MotorStalled, at_s=0.5, wheel=2) == 0
+    assert weak.add_fault(hil.FaultKind.MotorWeak, at_s=0, wheel=0, value=0.1) == 0
+    assert weak.fault_kinds == [hil.FaultKind.MotorWeak]
+    for world in (plain, stalled, weak):
+        world.set_motor_duties([0.5, 0.5, 0.5])
+        world.run(500)
+    held = stalled.read_encoders()
+    for world in (plain, stalled, weak):
+        world.run(500)
+    assert stalled.read_encoders()[2] == held[2]
+    assert stalled.read_encoders()[0] > held[0] + 100
+    assert weak.ground_truth().speed_mps < plain.ground_truth().speed_mps - 0.005
+
+
+def test_water_sensor_faults_through_the_module(hil: ModuleType, straight: Any) -> None:
+    """An open channel reads 0 V at the ADC, a shorted one the reference; the others unchanged."""
+    plain, faulty = hil.World(straight, 1), hil.World(straight, 1)
+    assert faulty.add_fault(hil.FaultKind.WaterSensorOpen, at_s=0, channel=2) == 0
+    assert faulty.add_fault(hil.FaultKind.WaterSensorShort, at_s=0, channel=4) == 1
+    for world in (plain, faulty):
+        world.set_pump(True)
+        world.run(500)
+    p, f = plain.read_water_quality_adc(), faulty.read_water_quality_adc()
+    assert f[2] <= 1 and f[4] >= 1022
+    assert [f[i] for i in (0, 1, 3)] == [p[i] for i in (0, 1, 3)]
+
+
+def test_a_noisy_imu_through_the_module(hil: ModuleType, straight: Any) -> None:
+    """ImuNoisy adds its sigma (deg/s on the gyro, m/s^2 on the accelerometer) on every axis."""
+    plain, noisy = hil.World(straight, 1), hil.World(straight, 1)
+    assert noisy.add_fault(hil.FaultKind.ImuNoisy, at_s=0, value=2.0) == 0
+    gyro_sq = 0.0
+    for _ in range(400):
+        plain.run(1)
+        noisy.run(1)
+        a, b = plain.read_imu(), noisy.read_imu()
+        gyro_sq += (b.gyro_lsb[2] - a.gyro_lsb[2]) ** 2
+    assert 0.85 * 262 < math.sqrt(gyro_sq / 400) < 1.15 * 262  # 2 deg/s x 131 LSB

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -467,6 +468,339 @@ TEST(SimFaultsTest, AddFaultActsLikeAScenarioFaultAndIsDeterministic) {
   }
   EXPECT_EQ(a.readEncoders().counts, b.readEncoders().counts);
   EXPECT_EQ(*b.faultStartS(0), 0.3);
+}
+
+TEST(SimFaultsTest, LoaderReadsTheMotorFaults) {
+  const Scenario sc = straight(R"(faults:
+  - {kind: motorStalled, atS: 1, wheel: 2, durationS: 3}
+  - {kind: motorWeak, atRouteM: 2, wheel: 0, torqueFactor: 0.25}
+)");
+  ASSERT_EQ(sc.faults.size(), 2U);
+  EXPECT_EQ(sc.faults[0].kind, FaultKind::MotorStalled);
+  EXPECT_EQ(sc.faults[0].wheel, 2);
+  EXPECT_EQ(*sc.faults[0].durationS, 3.0);
+  EXPECT_EQ(sc.faults[1].kind, FaultKind::MotorWeak);
+  EXPECT_EQ(sc.faults[1].wheel, 0);
+  EXPECT_EQ(sc.faults[1].value, 0.25);
+}
+
+TEST(SimFaultsTest, LoaderRefusesBadMotorFaults) {
+  struct Case {
+    const char* yaml;
+    const char* field;
+    const char* problem;
+  };
+  for (const Case& c : {
+           Case{"faults:\n  - {kind: motorStalled, atS: 0}\n", "faults[0].wheel", "missing"},
+           Case{"faults:\n  - {kind: motorStalled, atS: 0, wheel: -1}\n", "faults[0].wheel",
+                "outside [0, 2]"},
+           Case{"faults:\n  - {kind: motorStalled, atS: 0, wheel: 1, torqueFactor: 0.5}\n",
+                "faults[0].torqueFactor", "unknown field"},
+           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1}\n", "faults[0].torqueFactor",
+                "missing"},
+           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: 1.5}\n",
+                "faults[0].torqueFactor", "outside [0, 1]"},
+           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: .nan}\n",
+                "faults[0].torqueFactor", ""},
+           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 3, torqueFactor: 0.5}\n",
+                "faults[0].wheel", "outside [0, 2]"},
+           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torquefactor: 0.5}\n",
+                "faults[0].torquefactor", "did you mean 'torqueFactor'?"},
+       }) {
+    const LoadResult<Scenario> r =
+        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
+    ASSERT_FALSE(r.ok()) << c.yaml;
+    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
+    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
+    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+  }
+}
+
+TEST(SimFaultsTest, AStalledMotorHoldsItsWheelWhichDragsOnTheWallForTheDuration) {
+  World plain(straight());
+  World stalled(straight("faults:\n  - {kind: motorStalled, atS: 1, wheel: 0, durationS: 1}\n"));
+  drive(plain, 0.5, 1000);
+  drive(stalled, 0.5, 1000);
+  EXPECT_EQ(stalled.readEncoders().counts, plain.readEncoders().counts) << "not before atS";
+  const EncoderSample at = stalled.readEncoders();
+  stalled.run(500);
+  plain.run(500);
+  const EncoderSample held = stalled.readEncoders();
+  EXPECT_EQ(held.counts[0], at.counts[0]) << "the held wheel does not turn";
+  EXPECT_EQ(stalled.plant().motor(0).wheelSpeedRadps(), 0.0);
+  // Locked rotor: the current is V / R (the pack's terminal voltage at half duty over 2.2 Ohm).
+  const double stallA = 0.5 * stalled.groundTruth().batteryVoltageV / 2.2;
+  EXPECT_NEAR(stalled.plant().motor(0).currentA(), stallA, 0.05 * stallA);
+  EXPECT_LT(plain.plant().motor(0).currentA(), 0.5 * stallA);
+  // The wheel's contact slides along the wall (kinetic friction against the motion): the body
+  // slows, or stops if the other two cannot overcome it.
+  EXPECT_LT(stalled.groundTruth().speedMps, 0.8 * plain.groundTruth().speedMps);
+  EXPECT_TRUE(stalled.groundTruth().speedMps < 1e-3 || stalled.plant().isSlipping(0));
+  stalled.run(600);  // the fault is over: the wheel turns again
+  EXPECT_FALSE(stalled.isFaultActive(0));
+  EXPECT_GT(stalled.readEncoders().counts[0] - held.counts[0], 100);
+}
+
+TEST(SimFaultsTest, AWeakMotorGivesItsShareOfTheTorque) {
+  World plain(straight());
+  World weak(straight("faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: 0.2}\n"));
+  World whole(straight("faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: 1}\n"));
+  World none(straight("faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: 0}\n"));
+  for (World* w : {&plain, &weak, &whole, &none}) {
+    w->setMotorDuties({0.0, 0.6, 0.0});  // only the faulty wheel drives
+    w->run(1);
+  }
+  // The first step from rest: the same current, a fifth of the torque at the wheel.
+  const double plainNm = plain.plant().motor(1).freeTorqueNm();
+  EXPECT_GT(plainNm, 0.0);
+  EXPECT_NEAR(weak.plant().motor(1).freeTorqueNm(), 0.2 * plainNm, 1e-9 * plainNm);
+  EXPECT_EQ(none.plant().motor(1).freeTorqueNm(), 0.0);
+  EXPECT_EQ(whole.plant().motor(1).freeTorqueNm(), plainNm);
+  // All three driven: the weak wheel pulls less, so the robot is slower at the same duties.
+  for (World* w : {&plain, &weak, &whole, &none}) {
+    drive(*w, 0.5, 1500);
+  }
+  const double plainMps = plain.groundTruth().speedMps;
+  EXPECT_GT(plainMps, 0.1);
+  EXPECT_LT(weak.groundTruth().speedMps, plainMps - 0.005);
+  EXPECT_LT(none.groundTruth().speedMps, weak.groundTruth().speedMps);
+  EXPECT_LT(weak.plant().tractionN(1), 0.5 * weak.plant().tractionN(0));
+  EXPECT_EQ(whole.groundTruth().speedMps, plainMps) << "a factor of 1 changes nothing";
+}
+
+TEST(SimFaultsTest, LoaderReadsAndRefusesTheWaterSensorFaults) {
+  const Scenario sc = straight(R"(faults:
+  - {kind: waterSensorOpen, atS: 1, channel: 4}
+  - {kind: waterSensorShort, atRouteM: 2, channel: 0, durationS: 5}
+)");
+  ASSERT_EQ(sc.faults.size(), 2U);
+  EXPECT_EQ(sc.faults[0].kind, FaultKind::WaterSensorOpen);
+  EXPECT_EQ(sc.faults[0].channel, 4);
+  EXPECT_EQ(sc.faults[1].kind, FaultKind::WaterSensorShort);
+  EXPECT_EQ(sc.faults[1].channel, 0);
+  struct Case {
+    const char* yaml;
+    const char* field;
+    const char* problem;
+  };
+  for (const Case& c : {
+           Case{"faults:\n  - {kind: waterSensorOpen, atS: 0}\n", "faults[0].channel", "missing"},
+           Case{"faults:\n  - {kind: waterSensorShort, atS: 0, channel: 5}\n", "faults[0].channel",
+                "outside [0, 4]"},
+           Case{"faults:\n  - {kind: waterSensorShort, atS: 0, channel: 1.5}\n",
+                "faults[0].channel", ""},
+           Case{"faults:\n  - {kind: waterSensorOpen, atS: 0, channel: 1, wheel: 1}\n",
+                "faults[0].wheel", "unknown field"},
+           Case{"faults:\n  - {kind: waterSensorOpen, atS: 0, chanel: 1}\n", "faults[0].chanel",
+                "did you mean 'channel'?"},
+           Case{"faults:\n  - {kind: motorStalled, atS: 0, wheel: 1, channel: 1}\n",
+                "faults[0].channel", "unknown field"},
+       }) {
+    const LoadResult<Scenario> r =
+        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
+    ASSERT_FALSE(r.ok()) << c.yaml;
+    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
+    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
+    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+  }
+}
+
+TEST(SimFaultsTest, AnOpenOrShortedWaterSensorPinsItsAdcInputAndLeavesTheOthers) {
+  World plain(straight());
+  World open(
+      straight("faults:\n  - {kind: waterSensorOpen, atS: 0.5, channel: 1, durationS: 1}\n"));
+  World shorted(straight("faults:\n  - {kind: waterSensorShort, atS: 0, channel: 3}\n"));
+  for (World* w : {&plain, &open, &shorted}) {
+    w->setPump(true);
+    w->run(400);
+  }
+  EXPECT_EQ(open.readWaterQualityAdc(), plain.readWaterQualityAdc()) << "not before atS";
+  shorted.readWaterQualityAdc();
+  for (int k = 0; k < 50; ++k) {
+    for (World* w : {&plain, &open, &shorted}) {
+      w->run(20);
+    }
+    const auto p = plain.readWaterQualityAdc();
+    const auto o = open.readWaterQualityAdc();
+    const auto s = shorted.readWaterQualityAdc();
+    EXPECT_LE(o[1], 1) << "an open line reads 0 V (the ADC's 0.5-LSB noise: now and then 1)";
+    EXPECT_GE(s[3], 1022) << "a short reads the reference (noise below full scale only)";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      EXPECT_TRUE(i == 1 || o[i] == p[i]) << "channel " << i << ": the same draws as without";
+      EXPECT_TRUE(i == 3 || s[i] == p[i]) << "channel " << i;
+    }
+  }
+  EXPECT_EQ(open.groundTruth().waterSensorV, plain.groundTruth().waterSensorV)
+      << "the sensor itself is fine: the truth is its output";
+  open.run(600);  // the open fault is over
+  EXPECT_FALSE(open.isFaultActive(0));
+  EXPECT_EQ(open.readWaterQualityAdc(), plain.readWaterQualityAdc());
+}
+
+TEST(SimFaultsTest, LoaderReadsAndRefusesTheNoisyImuFault) {
+  const Scenario sc = straight(R"(faults:
+  - {kind: imuNoisy, atS: 1, gyroNoiseDegps: 2, accelNoiseMps2: 0.5}
+  - {kind: imuNoisy, atS: 1, gyroNoiseDegps: 3}
+)");
+  ASSERT_EQ(sc.faults.size(), 2U);
+  EXPECT_EQ(sc.faults[0].kind, FaultKind::ImuNoisy);
+  EXPECT_EQ(sc.faults[0].value, 2.0);
+  EXPECT_EQ(sc.faults[0].accelNoiseMps2, 0.5);
+  EXPECT_EQ(sc.faults[1].accelNoiseMps2, 0.0);
+  struct Case {
+    const char* yaml;
+    const char* field;
+    const char* problem;
+  };
+  for (const Case& c : {
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0}\n", "faults[0]", "needs gyroNoiseDegps"},
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: 0}\n", "faults[0]",
+                "above 0"},
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: -1}\n",
+                "faults[0].gyroNoiseDegps", "outside [0, 250]"},
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0, accelNoiseMps2: 21}\n",
+                "faults[0].accelNoiseMps2", "outside [0, 20]"},
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: .inf}\n",
+                "faults[0].gyroNoiseDegps", ""},
+           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: 1, axis: z}\n",
+                "faults[0].axis", "unknown field"},
+       }) {
+    const LoadResult<Scenario> r =
+        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
+    ASSERT_FALSE(r.ok()) << c.yaml;
+    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
+    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
+    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+  }
+}
+
+TEST(SimFaultsTest, ANoisyImuAddsWhiteNoiseOfItsSigmaOnEveryAxis) {
+  World plain(straight());
+  World noisy(
+      straight("faults:\n  - {kind: imuNoisy, atS: 0, durationS: 2, gyroNoiseDegps: 2, "
+               "accelNoiseMps2: 0.5}\n"));
+  // The sample counts: 131 LSB per deg/s (+-250 deg/s), 1671 LSB per m/s^2 (+-2 g).
+  constexpr int kSamples = 1000;
+  std::array<double, 3> gyroSq{};
+  std::array<double, 3> accelSq{};
+  for (int k = 0; k < kSamples; ++k) {
+    plain.step();
+    noisy.step();
+    const ImuSample a = plain.readImu();
+    const ImuSample b = noisy.readImu();
+    for (std::size_t i = 0; i < 3; ++i) {
+      gyroSq[i] += std::pow(b.gyroLsb[i] - a.gyroLsb[i], 2);
+      accelSq[i] += std::pow(b.accelLsb[i] - a.accelLsb[i], 2);
+    }
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(std::sqrt(gyroSq[i] / kSamples), 2.0 * 131.07, 0.08 * 2.0 * 131.07) << i;
+    EXPECT_NEAR(std::sqrt(accelSq[i] / kSamples), 0.5 * 1670.7, 0.08 * 0.5 * 1670.7) << i;
+  }
+  EXPECT_EQ(plain.readEncoders().counts, noisy.readEncoders().counts) << "no other stream moves";
+  noisy.run(1100);
+  plain.run(1100);
+  EXPECT_FALSE(noisy.isFaultActive(0));
+  const ImuSample a = plain.readImu();
+  const ImuSample b = noisy.readImu();
+  EXPECT_EQ(a.gyroLsb, b.gyroLsb) << "the model's own noise is the same with or without";
+  EXPECT_EQ(a.accelLsb, b.accelLsb);
+}
+
+TEST(SimFaultsTest, LoaderReadsAndRefusesRadioDuplicationAndDelay) {
+  const Scenario sc = straight(R"(faults:
+  - {kind: radioDuplication, atS: 0, duplicateRate: 0.3, direction: both}
+  - {kind: radioDelay, atS: 1, delayS: 0.2}
+  - {kind: radioDelay, atS: 1, delayS: 0.5, delayRate: 0.25, direction: toRelay, rna: 1}
+)");
+  ASSERT_EQ(sc.faults.size(), 3U);
+  EXPECT_EQ(sc.faults[0].kind, FaultKind::RadioDuplication);
+  EXPECT_EQ(sc.faults[0].value, 0.3);
+  EXPECT_EQ(sc.faults[0].direction, RadioDirection::Both);
+  EXPECT_EQ(sc.faults[1].kind, FaultKind::RadioDelay);
+  EXPECT_EQ(sc.faults[1].delayS, 0.2);
+  EXPECT_EQ(sc.faults[1].value, 1.0) << "every packet by default";
+  EXPECT_EQ(sc.faults[1].direction, RadioDirection::ToRobot);
+  EXPECT_EQ(sc.faults[2].value, 0.25);
+  EXPECT_EQ(sc.faults[2].rna, 1);
+  struct Case {
+    const char* yaml;
+    const char* field;
+    const char* problem;
+  };
+  for (const Case& c : {
+           Case{"faults:\n  - {kind: radioDuplication, atS: 0}\n", "faults[0].duplicateRate",
+                "missing"},
+           Case{"faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 1.1}\n",
+                "faults[0].duplicateRate", "outside [0, 1]"},
+           Case{"faults:\n  - {kind: radioDelay, atS: 0}\n", "faults[0].delayS", "missing"},
+           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 0}\n", "faults[0].delayS",
+                "outside [0.001, 60]"},
+           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: .nan}\n", "faults[0].delayS", ""},
+           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 1, delayRate: 2}\n",
+                "faults[0].delayRate", "outside [0, 1]"},
+           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 1, rna: 4}\n", "faults[0].rna",
+                "no relay node has RNA 4"},
+           Case{"faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 1, delayS: 1}\n",
+                "faults[0].delayS", "unknown field"},
+       }) {
+    const LoadResult<Scenario> r =
+        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
+    ASSERT_FALSE(r.ok()) << c.yaml;
+    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
+    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
+    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+  }
+}
+
+TEST(SimFaultsTest, RadioDuplicationDeliversItsShareOfPacketsTwice) {
+  World world(straight("faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 0.5}\n"));
+  const int heard = packetsHeard(world, 200);
+  EXPECT_NEAR(heard, 300, 30) << "200 packets, about half of them twice";
+  EXPECT_EQ(static_cast<int>(world.groundTruth().faults.packetsDuplicated), heard - 200);
+  World all(straight("faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 1}\n"));
+  const std::vector<uint8_t> fifo = {3, 7, 8, 9};
+  all.transmit(World::advertiser(1), fifo);
+  all.run(20);
+  const std::vector<ReceivedPacket> got = all.takePackets(World::robotRadio());
+  ASSERT_EQ(got.size(), 2U);
+  EXPECT_EQ(got[0].bytes, fifo);
+  EXPECT_EQ(got[1].bytes, fifo);
+  EXPECT_EQ(packetsToRelay(all, 20), 20) << "by default only the robot's receiver";
+}
+
+TEST(SimFaultsTest, RadioDelayHoldsPacketsBackForItsDelayAndReordersThem) {
+  World world(straight("faults:\n  - {kind: radioDelay, atS: 0, delayS: 0.05}\n"));
+  const std::vector<uint8_t> first = {3, 1, 1, 1};
+  world.transmit(World::advertiser(1), first);
+  world.run(20);
+  EXPECT_TRUE(world.takePackets(World::robotRadio()).empty()) << "held back when taken";
+  world.run(45);
+  EXPECT_TRUE(world.takePackets(World::robotRadio()).empty()) << "45 ms after: not yet";
+  world.run(5);
+  const std::vector<ReceivedPacket> late = world.takePackets(World::robotRadio());
+  ASSERT_EQ(late.size(), 1U) << "50 ms after the take that would have had it";
+  EXPECT_EQ(late[0].bytes, first);
+  EXPECT_EQ(world.groundTruth().faults.packetsDelayed, 1U);
+  // Half delayed: some packets overtake earlier ones.
+  World half(straight(
+      "faults:\n  - {kind: radioDelay, atS: 0, delayS: 0.1, delayRate: 0.5, direction: both}\n"));
+  std::vector<uint8_t> order;
+  for (uint8_t i = 0; i < 40; ++i) {
+    half.transmit(World::advertiser(1), {3, i, i, i});
+    half.run(20);
+    for (const ReceivedPacket& p : half.takePackets(World::robotRadio())) {
+      order.push_back(p.bytes[1]);
+    }
+  }
+  half.run(200);
+  for (const ReceivedPacket& p : half.takePackets(World::robotRadio())) {
+    order.push_back(p.bytes[1]);
+  }
+  EXPECT_EQ(order.size(), 40U) << "every packet arrives, once";
+  EXPECT_FALSE(std::is_sorted(order.begin(), order.end())) << "late ones come out of order";
+  std::sort(order.begin(), order.end());
+  EXPECT_EQ(std::adjacent_find(order.begin(), order.end()), order.end());
 }
 
 }  // namespace
