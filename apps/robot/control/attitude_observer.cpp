@@ -9,6 +9,9 @@ namespace robot {
 
 namespace {
 
+// A lost wheel reading against the body is judged from this many lostContactThreshold of body
+// speed up (checkContact).
+constexpr float kAgainstMinSpeedFactor = 0.6f;
 constexpr float kStandardGravityMps2 = 9.80665f;
 constexpr float kInverseGravityS2PerM = 1.0f / kStandardGravityMps2;
 constexpr float kSaturationFraction = 0.98f;  // a reading this close to full scale is clipped
@@ -350,7 +353,17 @@ inline void AttitudeObserver::checkContact(const float wheelRadPerS[3]) {
     // which needs the wheel driven as in contact): it is not taken for a free wheel again
     // until the wheels agree.
     const Real lostRadPerS = corrected_[lostWheel_];
-    if (signOf(lostRadPerS) == -signOf(median) && !absBelow(lostRadPerS, halfOf(absF(median)))) {
+    // Counted at a body speed of 0.6 times the threshold (0.06 m/s) or more, and reset only by
+    // a reading the body's way: a slower step, or one just against the body (quantisation, the
+    // tilt part), neither counts nor resets. Slower, a free wheel held near the body's no-load
+    // duty by the speed loop (MotionController::limitLostWheel: within about 2.6 rad/s) can read
+    // against a body the flow pushes back (mission-long, held above a tee's opening), and was
+    // then taken for a reversed encoder while it was free.
+    const bool slowForAgainst = absBelow(median, kAgainstMinSpeedFactor * lostThresholdRadPerS_);
+    if (slowForAgainst) {
+      // too slow to tell
+    } else if (signOf(lostRadPerS) == -signOf(median) &&
+               !absBelow(lostRadPerS, halfOf(absF(median)))) {
       if (++againstSteps_ >= kAgainstSteps) {
         notFreeWheel_ = lostWheel_;
         lostWheel_ = kNoWheel;
@@ -358,13 +371,19 @@ inline void AttitudeObserver::checkContact(const float wheelRadPerS[3]) {
         againstSteps_ = 0;
         return;
       }
-    } else {
-      againstSteps_ = 0;
+    } else if (signOf(lostRadPerS) == signOf(median)) {
+      againstSteps_ = 0;  // turning the body's way (a reading just against it, or 0, holds)
     }
     if (absBelow(corrected_[lostWheel_] - median, lostThresholdRadPerS_)) {
       if (++contactSteps_ >= kRegainConfirmSteps) {
         lostWheel_ = kNoWheel;
         contactSteps_ = 0;
+        // Back in contact at speed: a wheel that turns with the body. Near standstill a
+        // reversed encoder agrees too (it and the body at 0): its count is kept for the next
+        // time it is found lost.
+        if (!slowForAgainst) {
+          againstSteps_ = 0;
+        }
       }
     } else {
       contactSteps_ = 0;
@@ -388,7 +407,10 @@ inline void AttitudeObserver::checkContact(const float wheelRadPerS[3]) {
     contactSteps_ = 0;
   }
   if (++contactSteps_ >= kLostConfirmSteps) {
-    againstSteps_ = 0;
+    if (far != againstWheel_) {
+      againstSteps_ = 0;
+      againstWheel_ = far;
+    }
     lostWheel_ = far;
     lostCandidate_ = kNoWheel;
     contactSteps_ = 0;

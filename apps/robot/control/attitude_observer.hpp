@@ -258,6 +258,7 @@ class AttitudeObserver {
   uint8_t lostCandidate_ = kNoWheel;
   uint8_t contactSteps_ = 0;         // lost: steps in a row back in contact; else steps apart
   uint8_t againstSteps_ = 0;         // lost: steps in a row reading against the body's motion
+  uint8_t againstWheel_ = kNoWheel;  // the wheel againstSteps_ counts for
   uint8_t notFreeWheel_ = kNoWheel;  // read against it while lost: not lost again until agreed
   Real slipFreeSpeedMps_ = 0.0f;
   Real corrected_[3] = {0.0f, 0.0f, 0.0f};

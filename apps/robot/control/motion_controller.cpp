@@ -314,13 +314,29 @@ inline void MotionController::stepStraight(ControlOutputs& out) {
   }
   if (!pid_[0].hasDerivative()) {
     const Duty base = toDuty(feedforward + proportionalPerMps_ * speedErrorMps);
-    const Duty integralStep = toDuty(integralStepPerMps_ * speedErrorMps);
+    // The three integrators must stay equal (a difference left in them is a tilt moment held
+    // against the LQR, which the yaw leak then hides: 4-11 deg of yaw held after a wet tee's
+    // opening in mission-long): a wheel at its limit in the last step holds all three (the
+    // conditional integration of one alone split them), a lost wheel's own limit not counted.
+    bool anyAtLimit = false;
+    for (uint8_t i = 0; i < 3; ++i) {
+      anyAtLimit = anyAtLimit || (i != lost && pid_[i].saturated());
+    }
+    const Duty integralStep = anyAtLimit ? 0 : toDuty(integralStepPerMps_ * speedErrorMps);
     const int8_t errorSign = signOf(speedErrorMps);
     for (uint8_t i = 0; i < 3; ++i) {
-      const Real duty =
-          dutyToReal(pid_[i].updateDuty(base + correction[i], integralStep, errorSign));
+      // A lost wheel's integrator goes with the others' (its own limit does not stop it: its
+      // duty is limited below).
+      const int8_t sign = i == lost ? static_cast<int8_t>(0) : errorSign;
+      const Real duty = dutyToReal(pid_[i].updateDuty(base + correction[i], integralStep, sign));
       out.duty[i] = static_cast<float>(duty);
       lastDuty_[i] = duty;
+    }
+    // At the navigator's slow speeds only (positioning, passing beneath a node, HoldStill); at
+    // cruise a wet free wheel stays on its PID (held there, it cost 30 cm of odometry over the
+    // blind mission-network's last leg, seed 2).
+    if (lost != AttitudeObserver::kNoWheel && absBelow(rampSpeedMps_, kLostReactionMinSpeedMps)) {
+      limitLostWheel(lost, out);
     }
     return;
   }
@@ -331,6 +347,25 @@ inline void MotionController::stepStraight(ControlOutputs& out) {
     out.duty[i] = static_cast<float>(duty);
     lastDuty_[i] = duty;
   }
+}
+
+void MotionController::limitLostWheel(uint8_t lost, ControlOutputs& out) {
+  // A free wheel under the speed loop (the reaction above is gated off: slow, or in water)
+  // keeps its PID step, so its integrator stays with the other two (the three integrators
+  // must stay equal: a difference left in them is a tilt moment the LQR never sees, 4 deg of
+  // yaw held after a wet tee's opening in mission-long), but its duty is held within
+  // lostWheelDutyMargin of the no-load duty of the body's speed. Driven by the LQR's demand it
+  // ran off to 40-55 rad/s against a body pushed back by the flow, was then taken for a
+  // reversed encoder, and the yaw leak drew the estimate to 0 while the body stood 13 deg
+  // tilted (docs/control.md, "Lost contact"). Half the reaction's margin (within about
+  // 2.6 rad/s of the body's speed): so it cannot read against a body moving faster than
+  // 0.06 m/s, from where the observer counts a wheel reading against it as a reversed encoder.
+  const Duty freeDuty = toDuty(observer_.speedMps() * feedforwardScale());
+  const Duty margin = lostMarginDuty_ / 2;
+  const Duty duty = clampDuty(toDuty(lastDuty_[lost]), freeDuty - margin, freeDuty + margin);
+  const Real dutyReal = dutyToReal(duty);
+  out.duty[lost] = static_cast<float>(dutyReal);
+  lastDuty_[lost] = dutyReal;
 }
 
 void MotionController::stepLostContact(uint8_t lost, Duty correction[3], ControlOutputs& out) {

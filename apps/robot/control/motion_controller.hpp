@@ -111,6 +111,7 @@ class MotionController {
   void stepActive(const ControlInputs& in, ControlOutputs& out);
   void stepStraight(ControlOutputs& out);
   void stepLostContact(uint8_t lost, Duty correction[3], ControlOutputs& out);
+  void limitLostWheel(uint8_t lost, ControlOutputs& out);
 
   MotionControllerConfig config_;
   AttitudeObserver observer_;
