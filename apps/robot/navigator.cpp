@@ -8,6 +8,8 @@ namespace robot {
 namespace {
 
 constexpr float kRadPerDeg = 3.14159265f / 180.0f;
+// Straight on from a tee or wye: at the pass speed up to D + this past the stop point.
+constexpr float kSlowDepartMarginM = 0.1f;
 
 float absolute(float x) { return x < 0.0f ? -x : x; }
 
@@ -255,15 +257,44 @@ void Navigator::arrive(const NavigatorInputs& in, uint32_t nowMs, NavigatorOutpu
   }
   stopWasFixed_ = fixed;
   stopPointM_ = config_.naiveStop ? in.odometryM : estimator_.targetM();
+  restOdometryM_ = in.odometryM;
   note(out, NavEvent::Stopped, errorM);
   out.startSampling = true;  // every node is sampled, the last one too
   enter(NavState::Sample, nowMs);
 }
 
-void Navigator::afterNode(uint32_t nowMs, NavigatorOutputs& out) {
+void Navigator::reanchorAfterHold() {
+  // From the stop to the command the robot held its place (HoldStill keeps it on the wheels'
+  // travel), but the odometry can run on: with a wheel free over an opening it is the other
+  // two wheels', whose tilt parts no longer cancel, and it ran 51 cm back over a minute's hold
+  // at the blind mission-network's tee2 (seed 2); the next leg then overran into the cap. The
+  // stop point moves with it: the place is where the robot held.
+  stopPointM_ += holdOdometryM_ - restOdometryM_;
+  restOdometryM_ = holdOdometryM_;
+}
+
+void Navigator::afterNode(bool turned, uint32_t nowMs, NavigatorOutputs& out) {
   lastHeardMs_ = nowMs;
-  track(config_.cruiseSpeedMps, out);
+  // Straight on from a tee or wye (held above its opening, or at a branch node's inlet): the
+  // opening is still under the robot, one wheel free, and in counter-flow the two others carry
+  // the drag with a tilt moment only the arm springs hold (0.7 m/s: 13 deg at rest). Speeding
+  // up there raised it to 21-25 deg and left the fitting misaligned (mission-long): the robot
+  // leaves at the pass speed until one pipe diameter past the stop point.
+  const MissionNode& n = node();
+  slowDepartUntilM_ = stopPointM_;
+  if (!turned && isPassable(n.type)) {
+    float slowM = 0.001f * static_cast<float>(n.pipeDiameterMm) + kSlowDepartMarginM;
+    // Within the part of a short next leg Depart may use (below).
+    const float legM = 0.0005f * static_cast<float>(map_.nodes[index_ + 1].legMm);
+    slowM = slowM < legM ? slowM : legM;
+    slowDepartUntilM_ += slowM;
+  }
+  track(departSpeed(stopPointM_), out);
   enter(NavState::Depart, nowMs);
+}
+
+float Navigator::departSpeed(float odometryM) const {
+  return odometryM < slowDepartUntilM_ ? config_.passSpeedMps : config_.cruiseSpeedMps;
 }
 
 bool Navigator::acceptCommand(const RelayCommand& command, NavigatorOutputs& out) {
@@ -421,6 +452,7 @@ NavigatorOutputs Navigator::step(const NavigatorInputs& in, uint32_t nowMs) {
       break;
     case NavState::AwaitCommand:
       hold(out);
+      holdOdometryM_ = in.odometryM;
       if (in.commandRefused) {
         counters_.commandsRefused = static_cast<uint8_t>(counters_.commandsRefused + 1);
         note(out, NavEvent::CommandRefused);
@@ -428,11 +460,12 @@ NavigatorOutputs Navigator::step(const NavigatorInputs& in, uint32_t nowMs) {
       if (in.commandReceived) {
         if (acceptCommand(in.command, out)) {
           note(out, NavEvent::CommandAccepted);
+          reanchorAfterHold();
           if (command_.phase == MotionPhase::Turn) {
             enter(NavState::Turn, nowMs);
             note(out, NavEvent::TurnStarted);
           } else {
-            afterNode(nowMs, out);
+            afterNode(false, nowMs, out);
           }
           break;
         }
@@ -448,7 +481,8 @@ NavigatorOutputs Navigator::step(const NavigatorInputs& in, uint32_t nowMs) {
           enter(NavState::AwaitCommand, nowMs);
         } else if (isStraightThrough(node().type)) {
           note(out, NavEvent::CommandLost);
-          afterNode(nowMs, out);  // straight on: no turn can be wrong
+          reanchorAfterHold();
+          afterNode(false, nowMs, out);  // straight on: no turn can be wrong
         } else {
           fail(NavFailure::CommandLost, nowMs, out);
         }
@@ -458,19 +492,20 @@ NavigatorOutputs Navigator::step(const NavigatorInputs& in, uint32_t nowMs) {
       if (in.turnComplete) {
         counters_.turnsCompleted = static_cast<uint8_t>(counters_.turnsCompleted + 1);
         note(out, NavEvent::TurnComplete);
-        afterNode(nowMs, out);
+        afterNode(true, nowMs, out);
       }
       break;
     case NavState::Depart:
-      track(config_.cruiseSpeedMps, out);
+      track(departSpeed(in.odometryM), out);
       {
         // A short next leg must not be overrun before it starts: half of it at most.
         float departM = 0.0005f * static_cast<float>(map_.nodes[index_ + 1].legMm);
         if (departM > config_.departDistanceM) {
           departM = config_.departDistanceM;
         }
-        if (nowMs - lastHeardMs_ >= config_.departQuietMs ||
-            in.odometryM - stopPointM_ >= departM) {
+        if ((nowMs - lastHeardMs_ >= config_.departQuietMs ||
+             in.odometryM - stopPointM_ >= departM) &&
+            in.odometryM >= slowDepartUntilM_) {
           ++index_;
           beginLeg(stopPointM_, nowMs);
           note(out, NavEvent::LegStarted, static_cast<float>(node().rna));

@@ -203,7 +203,9 @@ class Navigator {
   void handleAdverts(const NavigatorInputs& in, uint32_t nowMs, NavigatorOutputs& out);
   bool moveToTarget(const NavigatorInputs& in, NavigatorOutputs& out);
   void arrive(const NavigatorInputs& in, uint32_t nowMs, NavigatorOutputs& out);
-  void afterNode(uint32_t nowMs, NavigatorOutputs& out);
+  void reanchorAfterHold();
+  void afterNode(bool turned, uint32_t nowMs, NavigatorOutputs& out);
+  float departSpeed(float odometryM) const;
   bool acceptCommand(const RelayCommand& command, NavigatorOutputs& out);
   void note(NavigatorOutputs& out, NavEvent event, float value = 0.0f);
   float missingMarginM() const;
@@ -217,16 +219,19 @@ class Navigator {
   uint8_t index_ = 0;
   bool heard_ = false;  // the node ahead's RNA heard in this leg
   uint32_t stateSinceMs_ = 0;
-  uint32_t lastHeardMs_ = 0;  // the node ahead's (Depart: the node left behind's) last advert
+  float slowDepartUntilM_ = 0.0f;  // Depart: at the pass speed up to this odometry
+  uint32_t lastHeardMs_ = 0;       // the node ahead's (Depart: the node left behind's) last advert
   uint32_t lastBeaconMs_ = 0;
   uint8_t commandRetries_ = 0;
   uint8_t repositions_ = 0;
   uint16_t lastUnknownRna_ = 0;
   uint16_t lastRna_ = 0;
-  float stopPointM_ = 0.0f;    // odometry of the last stop point (the next leg's origin)
-  bool stopWasFixed_ = false;  // that stop point came from a fix (not dead reckoning)
-  bool legFromFix_ = false;    // the leg under way started at a fixed stop point
-  bool searching_ = false;     // creeping on for the rangefinder's fix
+  float stopPointM_ = 0.0f;     // odometry of the last stop point (the next leg's origin)
+  float restOdometryM_ = 0.0f;  // the odometry when the robot stopped there
+  float holdOdometryM_ = 0.0f;  // the odometry while it waits for the command
+  bool stopWasFixed_ = false;   // that stop point came from a fix (not dead reckoning)
+  bool legFromFix_ = false;     // the leg under way started at a fixed stop point
+  bool searching_ = false;      // creeping on for the rangefinder's fix
   bool searchGivenUp_ = false;
   float odometryScale_ = 1.0f;  // odometry metres per mapped metre
   float lastOdometryM_ = 0.0f;
