@@ -356,9 +356,9 @@ inline void AttitudeObserver::checkContact(const float wheelRadPerS[3]) {
     // Counted at a body speed of 0.6 times the threshold (0.06 m/s) or more, and reset only by
     // a reading the body's way: a slower step, or one just against the body (quantisation, the
     // tilt part), neither counts nor resets. Slower, a free wheel held near the body's no-load
-    // duty by the speed loop (MotionController::limitLostWheel: within about 2.6 rad/s) can read
-    // against a body the flow pushes back (mission-long, held above a tee's opening), and was
-    // then taken for a reversed encoder while it was free.
+    // duty by the speed loop (MotionController::limitLostWheel) reads against a body the flow
+    // pushes back (mission-long, held above a tee's opening), and was then taken for a
+    // reversed encoder while it was free.
     const bool slowForAgainst = absBelow(median, kAgainstMinSpeedFactor * lostThresholdRadPerS_);
     if (slowForAgainst) {
       // too slow to tell

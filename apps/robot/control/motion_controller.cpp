@@ -357,11 +357,9 @@ void MotionController::limitLostWheel(uint8_t lost, ControlOutputs& out) {
   // lostWheelDutyMargin of the no-load duty of the body's speed. Driven by the LQR's demand it
   // ran off to 40-55 rad/s against a body pushed back by the flow, was then taken for a
   // reversed encoder, and the yaw leak drew the estimate to 0 while the body stood 13 deg
-  // tilted (docs/control.md, "Lost contact"). Half the reaction's margin (within about
-  // 2.6 rad/s of the body's speed): so it cannot read against a body moving faster than
-  // 0.06 m/s, from where the observer counts a wheel reading against it as a reversed encoder.
+  // tilted (docs/control.md, "Lost contact").
   const Duty freeDuty = toDuty(observer_.speedMps() * feedforwardScale());
-  const Duty margin = lostMarginDuty_ / 2;
+  const Duty margin = lostMarginDuty_;
   const Duty duty = clampDuty(toDuty(lastDuty_[lost]), freeDuty - margin, freeDuty + margin);
   const Real dutyReal = dutyToReal(duty);
   out.duty[lost] = static_cast<float>(dutyReal);

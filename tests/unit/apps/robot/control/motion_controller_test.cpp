@@ -263,6 +263,29 @@ TEST(MotionControllerTest, HoldStillHoldsThePlaceWhenOneWheelTurnsFree) {
   EXPECT_GE(c.rampedSpeedMps(), -0.02f) << "slowly";
 }
 
+TEST(MotionControllerTest, AFreeWheelAtSlowSpeedKeepsTheIntegratorsEqualAndItsDutyNearTheBody) {
+  // Passing beneath a node at 3 cm/s with wheel 2 over the opening, spinning free, while the
+  // body rocks (a tilt rate the LQR answers with large corrections): the free wheel's duty stays
+  // within lostWheelDutyMargin of the body's no-load duty, and the three integrators stay equal
+  // (a wheel at its limit holds all three; the free wheel's own limit does not stop its own).
+  MotionController c;
+  ControlInputs in = restingInputs();
+  calibrate(c, in);
+  in.command = MotionCommand{MotionPhase::TrackSpeed, 0.03f, 0.0f, 0.0f};
+  ControlOutputs out = c.step(in, kDt);
+  for (int k = 0; k < 400; ++k) {  // 2 s
+    in.wheelRadPerS[0] = 0.5f;     // the body held back (the flow): the integrators wind up
+    in.wheelRadPerS[1] = 0.5f;
+    in.wheelRadPerS[2] = 25.0f;
+    in.gyroRadPerS[1] = (k / 40) % 2 == 0 ? 1.5f : -1.5f;  // rocking: the LQR at its limits
+    out = c.step(in, kDt);
+  }
+  ASSERT_EQ(c.observer().lostWheel(), 2U);
+  EXPECT_NEAR(out.duty[2], 0.015f * 0.2308f / 12.0f / 0.03f, 0.1f + 1e-3f) << "near the body's";
+  EXPECT_FLOAT_EQ(c.pid(0).integralDuty(), c.pid(1).integralDuty());
+  EXPECT_FLOAT_EQ(c.pid(0).integralDuty(), c.pid(2).integralDuty());
+}
+
 TEST(MotionControllerTest, StaleImuTurnsTheLqrOffButKeepsDriving) {
   MotionController c;
   ControlInputs in = restingInputs();
