@@ -75,9 +75,14 @@ def figures(report: dict[str, Any]) -> dict[str, float]:
             add(f"turn.{field}", turn.get(field))
         if isinstance(turn.get("rotation_error_deg"), (int, float)):
             add("turn.abs_rotation_error_deg", abs(turn["rotation_error_deg"]))
-    # A mission's stops: every stop error of the run ('stop_error_m' over all stops of all runs).
+    # A mission's stops: every stop error of the run ('stop_error_m' over all stops of all runs),
+    # and by the node's configuration ('stop_error_m.<configuration>', e.g. 'stop_error_m.teeRun':
+    # the bends and the cap are fixed by the rangefinder, the tees and wyes by the RSS peak).
     for item in report.get("stop_error_m") or []:
         add("stop_error_m", item)
+    for stop in (report.get("mission") or {}).get("stops") or []:
+        if isinstance(stop.get("error_m"), (int, float)):
+            add(f"stop_error_m.{stop.get('configuration')}", abs(stop["error_m"]))
     for name, value in (report.get("metrics") or {}).items():
         for item in value if isinstance(value, list) else [value]:
             add(name, item)
