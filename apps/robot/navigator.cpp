@@ -171,6 +171,13 @@ void Navigator::handleAdverts(const NavigatorInputs& in, uint32_t nowMs, Navigat
     if (!isLegState(state_)) {
       continue;  // at a node: the next ones wait for the next leg
     }
+    if (at > index_ && heard_) {
+      // The node expected has been heard on this leg: it is not missing, and one packet of the
+      // next node's (heard through the pipe while passing beneath this one) must not skip it.
+      // It did on 3 of 100 mission-network seeds: tee1 skipped 1.4 m into its pass beneath,
+      // bend90 3.6 m ahead.
+      continue;
+    }
     if (at > index_) {
       // Ahead of the node expected: every node skipped must be one the robot passes straight
       // through; otherwise it has missed a turn and must not go on.
