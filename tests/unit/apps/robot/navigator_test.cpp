@@ -324,6 +324,20 @@ TEST(NavigatorTest, AnRnaAheadPastAStraightNodeSkipsIt) {
   EXPECT_FLOAT_EQ(w.nav.estimator().predictedM(), 9.0f);
 }
 
+TEST(NavigatorTest, AnRnaAheadDoesNotSkipAStraightNodeAlreadyHeard) {
+  // Passing beneath the tee (node 1), one packet of the bend's (node 2) heard through the pipe:
+  // node 1 is not missing, so it is not skipped.
+  World w(teeBendEnd());
+  w.start();
+  w.step();
+  w.step([](NavigatorInputs& in) { in.adverts[in.advertCount++] = {1, -75}; });
+  ASSERT_EQ(w.last.event, NavEvent::RnaHeard);
+  w.step([](NavigatorInputs& in) { in.adverts[in.advertCount++] = {2, -95}; });
+  EXPECT_EQ(w.nav.nodeIndex(), 0);
+  EXPECT_EQ(w.nav.counters().nodesSkipped, 0);
+  EXPECT_NE(w.last.event, NavEvent::NodeSkipped);
+}
+
 TEST(NavigatorTest, AStaleRnaBehindIsIgnored) {
   World w(bendTeeEnd());
   w.start();
