@@ -31,12 +31,8 @@ def run_mission(tmp_path: Path, name: str, seed: int) -> tuple[int, dict]:
     return done.returncode, json.loads(report.read_text())
 
 
-@pytest.mark.parametrize("name", ["duplication", "delay"])
-@pytest.mark.parametrize("seed", SEEDS)
-def test_each_measurement_is_delivered_exactly_once_through_duplicates_and_delays(
-        tmp_path, name, seed):
-    code, r = run_mission(tmp_path, name, seed)
-    assert code == 0 and r["result"] == "pass", r["failures"]
+def check_exactly_once(r: dict, name: str) -> None:
+    assert r["result"] == "pass", r["failures"]
     assert r["mission_outcome"] == "completed" and r["navigator_state"] == NAV_DONE
     assert r["relay_nodes_visited"] == r["relay_nodes_planned"] == 4
     # Exactly once: all four samples delivered, none uplinked a second time, none held or lost.
@@ -50,9 +46,6 @@ def test_each_measurement_is_delivered_exactly_once_through_duplicates_and_delay
     assert verdicts["replayed"] == 0 and verdicts["forged"] == 0 and verdicts["altered"] == 0
     assert r["commands_refused"] == 0
     assert r["turns_completed"] == 4
-    # The robot did get commands twice (a duplicated one, or a node's answer to a Done that came
-    # again late) and ignored the second: measured 1-2 per run duplicated, 5-8 delayed.
-    assert verdicts["duplicates"] >= 1, verdicts
     faults = r["faults"]
     if name == "duplication":
         assert faults["packets_duplicated"] > 500, "the duplication acted"
@@ -63,6 +56,29 @@ def test_each_measurement_is_delivered_exactly_once_through_duplicates_and_delay
         # Late acks make the robot send data again: the relay nodes see it twice and uplink it
         # once (`dup`), which is what exactly-once rests on.
         assert r["robot_session"]["retransmissions"] >= 1
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_each_measurement_is_delivered_exactly_once_through_delays(tmp_path, seed):
+    code, r = run_mission(tmp_path, "delay", seed)
+    assert code == 0
+    check_exactly_once(r, "delay")
+    # The robot did get commands twice (a node's answer to a Done that came again late) and
+    # ignored the second: measured 5-8 per run.
+    assert r["command_verdicts"]["duplicates"] >= 1, r["command_verdicts"]
+
+
+def test_each_measurement_is_delivered_exactly_once_through_duplicates(tmp_path):
+    # One test over the seeds: a mission has only three or four commands, so at a duplication
+    # rate of 0.3 a run may see none of them twice (seed 4 after the navigator's changes of
+    # the same session); over the seeds some must come twice, and be carried out once.
+    seen_twice = 0
+    for seed in SEEDS:
+        code, r = run_mission(tmp_path, "duplication", seed)
+        assert code == 0, (seed, r["failures"])
+        check_exactly_once(r, "duplication")
+        seen_twice += r["command_verdicts"]["duplicates"]
+    assert seen_twice >= 1, "no command came twice on any seed: the test proves nothing"
 
 
 def test_a_bad_duplication_or_delay_is_refused_with_its_file_and_line(tmp_path):
