@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 import os
 import re
 import subprocess
@@ -13,6 +14,31 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 BUILD = Path(os.environ.get("PIPENAV_BUILD_DIR", ROOT / "build"))
+
+
+def run_fault_mission(tmp_path: Path, name: str, seed: int) -> tuple[int, dict]:
+    """hil/scenarios/mission-faults-NAME.yaml as a mission at `seed`: exit status and report."""
+    sil = _require(BUILD / "host" / "hil" / "sil" / "pipenav-sil")
+    report = tmp_path / f"{name}-{seed}.json"
+    scenario = ROOT / "hil" / "scenarios" / f"mission-faults-{name}.yaml"
+    done = subprocess.run([str(sil), str(scenario), "--mission", "--seed", str(seed), "--json",
+                           str(report), "--console", "/dev/null"], capture_output=True, text=True,
+                          timeout=120)
+    assert done.returncode in (0, 1), done.stderr
+    return done.returncode, json.loads(report.read_text())
+
+
+def assert_mission_fault_refused(tmp_path: Path, fault: str, message: str) -> None:
+    """The SIL refuses `fault` (one `faults:` entry) added to mission-faults-clean.yaml with exit
+    2, the file and the fault's line, and `message`."""
+    base = (ROOT / "hil" / "scenarios" / "mission-faults-clean.yaml").read_text()
+    scenario = tmp_path / "bad.yaml"
+    scenario.write_text(base + f"faults:\n  - {fault}\n")
+    line = len(base.splitlines()) + 2
+    done = subprocess.run([str(BUILD / "host" / "hil" / "sil" / "pipenav-sil"), str(scenario),
+                           "--mission"], capture_output=True, text=True, timeout=30)
+    assert done.returncode == 2, done.stderr
+    assert f"bad.yaml:{line}:" in done.stderr and message in done.stderr, done.stderr
 
 
 def _require(path: Path) -> Path:

@@ -7,15 +7,10 @@ commands are refused and counted. Figures over seeds 1-10: docs/sil.md, "Mission
 # SPDX-License-Identifier: Apache-2.0
 from __future__ import annotations
 
-import json
-import subprocess
-from pathlib import Path
-
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-SIL = ROOT / "build" / "host" / "hil" / "sil" / "pipenav-sil"
-SCENARIOS = ROOT / "hil" / "scenarios"
+from conftest import assert_mission_fault_refused, run_fault_mission
+
 # Seeds on which the fault-free mission passes (mission-faults-clean.yaml, seeds 1-10: 8 pass;
 # 2 and 10 fail without any fault at tee2, the branch turned into: no stop there, or its pass
 # beneath the node not ending in a turn), so only passing seeds are a baseline for a fault's
@@ -25,15 +20,6 @@ NAV_DONE = 11
 NAV_FAILED = 12
 # The failures a skipped straight-through node (tee1, RNA 2) leaves in an otherwise good run.
 SKIPPED_TEE1 = {"visited 3 of 4 relay nodes", "no stop for relay node 2 at tee1"}
-
-
-def run_mission(tmp_path: Path, name: str, seed: int) -> tuple[int, dict]:
-    report = tmp_path / f"{name}-{seed}.json"
-    done = subprocess.run([str(SIL), str(SCENARIOS / f"mission-faults-{name}.yaml"), "--mission",
-                           "--seed", str(seed), "--json", str(report), "--console", "/dev/null"],
-                          capture_output=True, text=True, timeout=120)
-    assert done.returncode in (0, 1), done.stderr
-    return done.returncode, json.loads(report.read_text())
 
 
 def assert_nothing_twice_nothing_lost(r: dict) -> None:
@@ -73,7 +59,7 @@ def assert_safe_stop(r: dict, failure: str) -> None:
 @pytest.mark.parametrize("name", ["clean", "loss10", "loss30", "corruption", "flow-surge"])
 @pytest.mark.parametrize("seed", SEEDS)
 def test_the_mission_completes_through_loss_corruption_and_surges(tmp_path, name, seed):
-    code, r = run_mission(tmp_path, name, seed)
+    code, r = run_fault_mission(tmp_path, name, seed)
     assert_completed(code, r)
     assert_nothing_twice_nothing_lost(r)
     assert r["commands_refused"] == 0
@@ -89,7 +75,7 @@ def test_the_mission_completes_through_loss_corruption_and_surges(tmp_path, name
 @pytest.mark.parametrize("name", ["relay-down-run", "wrong-rna-run"])
 @pytest.mark.parametrize("seed", SEEDS)
 def test_a_silent_straight_through_node_is_skipped_and_reported(tmp_path, name, seed):
-    _, r = run_mission(tmp_path, name, seed)
+    _, r = run_fault_mission(tmp_path, name, seed)
     assert r["mission_outcome"] == "completed_skipping", r["failures"]
     assert r["navigator_state"] == NAV_DONE
     assert r["relay_nodes_skipped"] == 1 and r["relay_nodes_visited"] == 3
@@ -109,7 +95,7 @@ def test_a_silent_straight_through_node_is_skipped_and_reported(tmp_path, name, 
                                           ("rogue-jam", "command_lost")])
 @pytest.mark.parametrize("seed", SEEDS)
 def test_a_turning_node_unheard_or_out_of_order_ends_in_a_safe_stop(tmp_path, name, failure, seed):
-    _, r = run_mission(tmp_path, name, seed)
+    _, r = run_fault_mission(tmp_path, name, seed)
     assert_safe_stop(r, failure)
     assert_nothing_twice_nothing_lost(r)
     if name == "rogue-jam":
@@ -122,7 +108,7 @@ def test_a_turning_node_unheard_or_out_of_order_ends_in_a_safe_stop(tmp_path, na
 
 @pytest.mark.parametrize("seed", SEEDS)
 def test_forged_and_replayed_commands_are_refused_and_counted(tmp_path, seed):
-    code, r = run_mission(tmp_path, "rogue", seed)
+    code, r = run_fault_mission(tmp_path, "rogue", seed)
     assert_completed(code, r)
     assert_nothing_twice_nothing_lost(r)
     verdicts = r["command_verdicts"]
@@ -134,7 +120,6 @@ def test_forged_and_replayed_commands_are_refused_and_counted(tmp_path, seed):
 
 
 def test_a_bad_fault_is_refused_with_its_file_and_line(tmp_path):
-    base = (SCENARIOS / "mission-faults-clean.yaml").read_text()
     for fault, message in [
             ("{kind: relayDown, atS: 0, rna: 8}", "faults[0].rna: no relay node has RNA 8"),
             ("{kind: radioLoss, atS: 0, lossRate: 0.1, direction: up}",
@@ -144,10 +129,4 @@ def test_a_bad_fault_is_refused_with_its_file_and_line(tmp_path):
              "faults[0].forgery: expected mac or fields"),
             ("{kind: wrongRna, atS: 0, rna: 2}", "faults[0].claimsRna"),
     ]:
-        scenario = tmp_path / "bad.yaml"
-        scenario.write_text(base + f"faults:\n  - {fault}\n")
-        line = len(base.splitlines()) + 2
-        done = subprocess.run([str(SIL), str(scenario), "--mission"], capture_output=True,
-                              text=True, timeout=30)
-        assert done.returncode == 2, done.stderr
-        assert f"bad.yaml:{line}:" in done.stderr and message in done.stderr, done.stderr
+        assert_mission_fault_refused(tmp_path, fault, message)

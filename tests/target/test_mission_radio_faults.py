@@ -7,28 +7,12 @@ carried out once."""
 # SPDX-License-Identifier: Apache-2.0
 from __future__ import annotations
 
-import json
-import subprocess
-from pathlib import Path
-
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-SIL = ROOT / "build" / "host" / "hil" / "sil" / "pipenav-sil"
-SCENARIOS = ROOT / "hil" / "scenarios"
+from conftest import assert_mission_fault_refused, run_fault_mission
+
 SEEDS = [3, 4, 5]  # the clean mission passes on them (test_mission_faults.py)
 NAV_DONE = 11
-
-
-def run_mission(tmp_path: Path, name: str, seed: int) -> tuple[int, dict]:
-    if not SIL.exists():
-        pytest.fail(f"{SIL} is missing: run scripts/build host", pytrace=False)
-    report = tmp_path / f"{name}-{seed}.json"
-    done = subprocess.run([str(SIL), str(SCENARIOS / f"mission-faults-{name}.yaml"), "--mission",
-                           "--seed", str(seed), "--json", str(report), "--console", "/dev/null"],
-                          capture_output=True, text=True, timeout=120)
-    assert done.returncode in (0, 1), done.stderr
-    return done.returncode, json.loads(report.read_text())
 
 
 def check_exactly_once(r: dict, name: str) -> None:
@@ -60,7 +44,7 @@ def check_exactly_once(r: dict, name: str) -> None:
 
 @pytest.mark.parametrize("seed", SEEDS)
 def test_each_measurement_is_delivered_exactly_once_through_delays(tmp_path, seed):
-    code, r = run_mission(tmp_path, "delay", seed)
+    code, r = run_fault_mission(tmp_path, "delay", seed)
     assert code == 0
     check_exactly_once(r, "delay")
     # The robot did get commands twice (a node's answer to a Done that came again late) and
@@ -74,7 +58,7 @@ def test_each_measurement_is_delivered_exactly_once_through_duplicates(tmp_path)
     # the same session); over the seeds some must come twice, and be carried out once.
     seen_twice = 0
     for seed in SEEDS:
-        code, r = run_mission(tmp_path, "duplication", seed)
+        code, r = run_fault_mission(tmp_path, "duplication", seed)
         assert code == 0, (seed, r["failures"])
         check_exactly_once(r, "duplication")
         seen_twice += r["command_verdicts"]["duplicates"]
@@ -82,7 +66,6 @@ def test_each_measurement_is_delivered_exactly_once_through_duplicates(tmp_path)
 
 
 def test_a_bad_duplication_or_delay_is_refused_with_its_file_and_line(tmp_path):
-    base = (SCENARIOS / "mission-faults-clean.yaml").read_text()
     for fault, message in [
             ("{kind: radioDuplication, atS: 0, duplicateRate: 2}",
              "faults[0].duplicateRate: value 2"),
@@ -96,10 +79,4 @@ def test_a_bad_duplication_or_delay_is_refused_with_its_file_and_line(tmp_path):
             ("{kind: radioDelay, atS: 0, delayS: 1, duplicateRate: 0.1}",
              "faults[0].duplicateRate: unknown field"),
     ]:
-        scenario = tmp_path / "bad.yaml"
-        scenario.write_text(base + f"faults:\n  - {fault}\n")
-        line = len(base.splitlines()) + 2
-        done = subprocess.run([str(SIL), str(scenario), "--mission"], capture_output=True,
-                              text=True, timeout=30)
-        assert done.returncode == 2, done.stderr
-        assert f"bad.yaml:{line}:" in done.stderr and message in done.stderr, done.stderr
+        assert_mission_fault_refused(tmp_path, fault, message)

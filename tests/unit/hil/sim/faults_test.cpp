@@ -32,6 +32,23 @@ Scenario straight(const std::string& faults = "") {
   return test::loadTextOrFail(std::string(kStraight) + faults);
 }
 
+// A fault entry the loader must refuse: the field its error names and part of the problem.
+struct RefusedFault {
+  const char* yaml;
+  const char* field;
+  const char* problem;
+};
+
+// The entry after kStraight is refused with its field, its problem and its line in the file.
+void expectRefused(const RefusedFault& c) {
+  const LoadResult<Scenario> r =
+      loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
+  ASSERT_FALSE(r.ok()) << c.yaml;
+  EXPECT_EQ(r.error().field(), c.field) << r.error().what();
+  EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
+  EXPECT_EQ(r.error().line(), 13) << "the fault's line in the file: " << r.error().what();
+}
+
 void drive(World& world, double duty, int steps) {
   world.setMotorDuties({duty, duty, duty});
   world.run(static_cast<uint64_t>(steps));
@@ -60,34 +77,26 @@ TEST(SimFaultsTest, LoaderReadsEveryKindWithItsFields) {
 }
 
 TEST(SimFaultsTest, LoaderRefusesBadFaults) {
-  struct Case {
-    const char* yaml;
-    const char* field;
-    const char* problem;
-  };
-  for (const Case& c : {
-           Case{"faults:\n  - {kind: imuLost, atS: 1}\n", "faults[0].kind", "expected imuStuck"},
-           Case{"faults:\n  - {kind: imuStuck}\n", "faults[0].atS", "missing"},
-           Case{"faults:\n  - {kind: imuStuck, atS: 1, atRouteM: 2}\n", "faults[0].atRouteM",
-                "not both"},
-           Case{"faults:\n  - {kind: encoderStuck, atS: 1, wheel: 3}\n", "faults[0].wheel",
-                "outside [0, 2]"},
-           Case{"faults:\n  - {kind: imuStuck, atS: 1, wheel: 1}\n", "faults[0].wheel",
-                "unknown field"},
-           Case{"faults:\n  - {kind: radioLoss, atS: 1, lossRate: 1.5}\n", "faults[0].lossRate",
-                "outside [0, 1]"},
-           Case{"faults:\n  - {kind: imuBias, atS: 1, axis: w, gyroBiasDegps: 1}\n",
-                "faults[0].axis", "expected x, y or z"},
-           Case{"faults:\n  - {kind: batterySag, atS: 1, sagv: 1}\n", "faults[0].sagv",
-                "did you mean 'sagV'?"},
-           Case{"faults:\n  - {kind: imuStuck, atRouteM: 25}\n", "faults[0].atRouteM",
-                "outside [0, 20]"},
+  for (const RefusedFault& c : {
+           RefusedFault{"faults:\n  - {kind: imuLost, atS: 1}\n", "faults[0].kind",
+                        "expected imuStuck"},
+           RefusedFault{"faults:\n  - {kind: imuStuck}\n", "faults[0].atS", "missing"},
+           RefusedFault{"faults:\n  - {kind: imuStuck, atS: 1, atRouteM: 2}\n",
+                        "faults[0].atRouteM", "not both"},
+           RefusedFault{"faults:\n  - {kind: encoderStuck, atS: 1, wheel: 3}\n", "faults[0].wheel",
+                        "outside [0, 2]"},
+           RefusedFault{"faults:\n  - {kind: imuStuck, atS: 1, wheel: 1}\n", "faults[0].wheel",
+                        "unknown field"},
+           RefusedFault{"faults:\n  - {kind: radioLoss, atS: 1, lossRate: 1.5}\n",
+                        "faults[0].lossRate", "outside [0, 1]"},
+           RefusedFault{"faults:\n  - {kind: imuBias, atS: 1, axis: w, gyroBiasDegps: 1}\n",
+                        "faults[0].axis", "expected x, y or z"},
+           RefusedFault{"faults:\n  - {kind: batterySag, atS: 1, sagv: 1}\n", "faults[0].sagv",
+                        "did you mean 'sagV'?"},
+           RefusedFault{"faults:\n  - {kind: imuStuck, atRouteM: 25}\n", "faults[0].atRouteM",
+                        "outside [0, 20]"},
        }) {
-    const LoadResult<Scenario> r =
-        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
-    ASSERT_FALSE(r.ok()) << c.yaml;
-    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
-    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
+    expectRefused(c);
   }
 }
 
@@ -119,46 +128,38 @@ TEST(SimFaultsTest, LoaderReadsTheRadioRelayRogueAndFlowFaults) {
 }
 
 TEST(SimFaultsTest, LoaderRefusesBadRadioRelayRogueAndFlowFaults) {
-  struct Case {
-    const char* yaml;
-    const char* field;
-    const char* problem;
-  };
-  for (const Case& c : {
-           Case{"faults:\n  - {kind: radioLoss, atS: 0, lossRate: 0.1, direction: up}\n",
-                "faults[0].direction", "expected toRobot, toRelay or both"},
-           Case{"faults:\n  - {kind: radioLoss, atS: 0, lossRate: 0.1, rna: 7}\n", "faults[0].rna",
-                "no relay node has RNA 7"},
-           Case{"faults:\n  - {kind: relayDown, atS: 0}\n", "faults[0].rna", "missing"},
-           Case{"faults:\n  - {kind: relayDown, atS: 0, rna: 0}\n", "faults[0].rna",
-                "outside [1, 65534]"},
-           Case{"faults:\n  - {kind: relayDown, atS: 0, rna: 1, lossRate: 1}\n",
-                "faults[0].lossRate", "unknown field"},
-           Case{"faults:\n  - {kind: wrongRna, atS: 0, rna: 1, claimsRna: 1}\n",
-                "faults[0].claimsRna", "its own RNA"},
-           Case{"faults:\n  - {kind: wrongRna, atS: 0, rna: 1, claimsRna: 65535}\n",
-                "faults[0].claimsRna", "outside [1, 65534]"},
-           Case{"faults:\n  - {kind: rogueReplay, atS: 0}\n", "faults[0].delayS", "missing"},
-           Case{"faults:\n  - {kind: rogueReplay, atS: 0, delayS: -1}\n", "faults[0].delayS",
-                "outside"},
-           Case{"faults:\n  - {kind: rogueReplay, atS: 0, delayS: 1, forgery: mac}\n",
-                "faults[0].forgery", "unknown field"},
-           Case{"faults:\n  - {kind: rogueForge, atS: 0, delayS: 1, forgery: tag}\n",
-                "faults[0].forgery", "expected mac or fields"},
-           Case{"faults:\n  - {kind: rogueForge, atS: 0, delayS: 1, rssiDbm: 10}\n",
-                "faults[0].rssiDbm", "outside [-120, 0]"},
-           Case{"faults:\n  - {kind: flowSurge, atS: 0, flowFactor: 11}\n", "faults[0].flowFactor",
-                "outside [0, 10]"},
-           Case{"faults:\n  - {kind: flowSurge, atS: 0}\n", "faults[0].flowFactor", "missing"},
-           Case{"faults:\n  - {kind: imuStuck, atS: 0, rna: 1}\n", "faults[0].rna",
-                "unknown field"},
+  for (const RefusedFault& c : {
+           RefusedFault{"faults:\n  - {kind: radioLoss, atS: 0, lossRate: 0.1, direction: up}\n",
+                        "faults[0].direction", "expected toRobot, toRelay or both"},
+           RefusedFault{"faults:\n  - {kind: radioLoss, atS: 0, lossRate: 0.1, rna: 7}\n",
+                        "faults[0].rna", "no relay node has RNA 7"},
+           RefusedFault{"faults:\n  - {kind: relayDown, atS: 0}\n", "faults[0].rna", "missing"},
+           RefusedFault{"faults:\n  - {kind: relayDown, atS: 0, rna: 0}\n", "faults[0].rna",
+                        "outside [1, 65534]"},
+           RefusedFault{"faults:\n  - {kind: relayDown, atS: 0, rna: 1, lossRate: 1}\n",
+                        "faults[0].lossRate", "unknown field"},
+           RefusedFault{"faults:\n  - {kind: wrongRna, atS: 0, rna: 1, claimsRna: 1}\n",
+                        "faults[0].claimsRna", "its own RNA"},
+           RefusedFault{"faults:\n  - {kind: wrongRna, atS: 0, rna: 1, claimsRna: 65535}\n",
+                        "faults[0].claimsRna", "outside [1, 65534]"},
+           RefusedFault{"faults:\n  - {kind: rogueReplay, atS: 0}\n", "faults[0].delayS",
+                        "missing"},
+           RefusedFault{"faults:\n  - {kind: rogueReplay, atS: 0, delayS: -1}\n",
+                        "faults[0].delayS", "outside"},
+           RefusedFault{"faults:\n  - {kind: rogueReplay, atS: 0, delayS: 1, forgery: mac}\n",
+                        "faults[0].forgery", "unknown field"},
+           RefusedFault{"faults:\n  - {kind: rogueForge, atS: 0, delayS: 1, forgery: tag}\n",
+                        "faults[0].forgery", "expected mac or fields"},
+           RefusedFault{"faults:\n  - {kind: rogueForge, atS: 0, delayS: 1, rssiDbm: 10}\n",
+                        "faults[0].rssiDbm", "outside [-120, 0]"},
+           RefusedFault{"faults:\n  - {kind: flowSurge, atS: 0, flowFactor: 11}\n",
+                        "faults[0].flowFactor", "outside [0, 10]"},
+           RefusedFault{"faults:\n  - {kind: flowSurge, atS: 0}\n", "faults[0].flowFactor",
+                        "missing"},
+           RefusedFault{"faults:\n  - {kind: imuStuck, atS: 0, rna: 1}\n", "faults[0].rna",
+                        "unknown field"},
        }) {
-    const LoadResult<Scenario> r =
-        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
-    ASSERT_FALSE(r.ok()) << c.yaml;
-    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
-    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
-    EXPECT_EQ(r.error().line(), 13) << "the fault's line in the file: " << r.error().what();
+    expectRefused(c);
   }
 }
 
@@ -485,34 +486,25 @@ TEST(SimFaultsTest, LoaderReadsTheMotorFaults) {
 }
 
 TEST(SimFaultsTest, LoaderRefusesBadMotorFaults) {
-  struct Case {
-    const char* yaml;
-    const char* field;
-    const char* problem;
-  };
-  for (const Case& c : {
-           Case{"faults:\n  - {kind: motorStalled, atS: 0}\n", "faults[0].wheel", "missing"},
-           Case{"faults:\n  - {kind: motorStalled, atS: 0, wheel: -1}\n", "faults[0].wheel",
-                "outside [0, 2]"},
-           Case{"faults:\n  - {kind: motorStalled, atS: 0, wheel: 1, torqueFactor: 0.5}\n",
-                "faults[0].torqueFactor", "unknown field"},
-           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1}\n", "faults[0].torqueFactor",
-                "missing"},
-           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: 1.5}\n",
-                "faults[0].torqueFactor", "outside [0, 1]"},
-           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: .nan}\n",
-                "faults[0].torqueFactor", ""},
-           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 3, torqueFactor: 0.5}\n",
-                "faults[0].wheel", "outside [0, 2]"},
-           Case{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torquefactor: 0.5}\n",
-                "faults[0].torquefactor", "did you mean 'torqueFactor'?"},
+  for (const RefusedFault& c : {
+           RefusedFault{"faults:\n  - {kind: motorStalled, atS: 0}\n", "faults[0].wheel",
+                        "missing"},
+           RefusedFault{"faults:\n  - {kind: motorStalled, atS: 0, wheel: -1}\n", "faults[0].wheel",
+                        "outside [0, 2]"},
+           RefusedFault{"faults:\n  - {kind: motorStalled, atS: 0, wheel: 1, torqueFactor: 0.5}\n",
+                        "faults[0].torqueFactor", "unknown field"},
+           RefusedFault{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1}\n",
+                        "faults[0].torqueFactor", "missing"},
+           RefusedFault{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: 1.5}\n",
+                        "faults[0].torqueFactor", "outside [0, 1]"},
+           RefusedFault{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torqueFactor: .nan}\n",
+                        "faults[0].torqueFactor", ""},
+           RefusedFault{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 3, torqueFactor: 0.5}\n",
+                        "faults[0].wheel", "outside [0, 2]"},
+           RefusedFault{"faults:\n  - {kind: motorWeak, atS: 0, wheel: 1, torquefactor: 0.5}\n",
+                        "faults[0].torquefactor", "did you mean 'torqueFactor'?"},
        }) {
-    const LoadResult<Scenario> r =
-        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
-    ASSERT_FALSE(r.ok()) << c.yaml;
-    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
-    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
-    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+    expectRefused(c);
   }
 }
 
@@ -578,30 +570,21 @@ TEST(SimFaultsTest, LoaderReadsAndRefusesTheWaterSensorFaults) {
   EXPECT_EQ(sc.faults[0].channel, 4);
   EXPECT_EQ(sc.faults[1].kind, FaultKind::WaterSensorShort);
   EXPECT_EQ(sc.faults[1].channel, 0);
-  struct Case {
-    const char* yaml;
-    const char* field;
-    const char* problem;
-  };
-  for (const Case& c : {
-           Case{"faults:\n  - {kind: waterSensorOpen, atS: 0}\n", "faults[0].channel", "missing"},
-           Case{"faults:\n  - {kind: waterSensorShort, atS: 0, channel: 5}\n", "faults[0].channel",
-                "outside [0, 4]"},
-           Case{"faults:\n  - {kind: waterSensorShort, atS: 0, channel: 1.5}\n",
-                "faults[0].channel", ""},
-           Case{"faults:\n  - {kind: waterSensorOpen, atS: 0, channel: 1, wheel: 1}\n",
-                "faults[0].wheel", "unknown field"},
-           Case{"faults:\n  - {kind: waterSensorOpen, atS: 0, chanel: 1}\n", "faults[0].chanel",
-                "did you mean 'channel'?"},
-           Case{"faults:\n  - {kind: motorStalled, atS: 0, wheel: 1, channel: 1}\n",
-                "faults[0].channel", "unknown field"},
+  for (const RefusedFault& c : {
+           RefusedFault{"faults:\n  - {kind: waterSensorOpen, atS: 0}\n", "faults[0].channel",
+                        "missing"},
+           RefusedFault{"faults:\n  - {kind: waterSensorShort, atS: 0, channel: 5}\n",
+                        "faults[0].channel", "outside [0, 4]"},
+           RefusedFault{"faults:\n  - {kind: waterSensorShort, atS: 0, channel: 1.5}\n",
+                        "faults[0].channel", ""},
+           RefusedFault{"faults:\n  - {kind: waterSensorOpen, atS: 0, channel: 1, wheel: 1}\n",
+                        "faults[0].wheel", "unknown field"},
+           RefusedFault{"faults:\n  - {kind: waterSensorOpen, atS: 0, chanel: 1}\n",
+                        "faults[0].chanel", "did you mean 'channel'?"},
+           RefusedFault{"faults:\n  - {kind: motorStalled, atS: 0, wheel: 1, channel: 1}\n",
+                        "faults[0].channel", "unknown field"},
        }) {
-    const LoadResult<Scenario> r =
-        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
-    ASSERT_FALSE(r.ok()) << c.yaml;
-    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
-    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
-    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+    expectRefused(c);
   }
 }
 
@@ -647,30 +630,21 @@ TEST(SimFaultsTest, LoaderReadsAndRefusesTheNoisyImuFault) {
   EXPECT_EQ(sc.faults[0].value, 2.0);
   EXPECT_EQ(sc.faults[0].accelNoiseMps2, 0.5);
   EXPECT_EQ(sc.faults[1].accelNoiseMps2, 0.0);
-  struct Case {
-    const char* yaml;
-    const char* field;
-    const char* problem;
-  };
-  for (const Case& c : {
-           Case{"faults:\n  - {kind: imuNoisy, atS: 0}\n", "faults[0]", "needs gyroNoiseDegps"},
-           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: 0}\n", "faults[0]",
-                "above 0"},
-           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: -1}\n",
-                "faults[0].gyroNoiseDegps", "outside [0, 250]"},
-           Case{"faults:\n  - {kind: imuNoisy, atS: 0, accelNoiseMps2: 21}\n",
-                "faults[0].accelNoiseMps2", "outside [0, 20]"},
-           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: .inf}\n",
-                "faults[0].gyroNoiseDegps", ""},
-           Case{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: 1, axis: z}\n",
-                "faults[0].axis", "unknown field"},
+  for (const RefusedFault& c : {
+           RefusedFault{"faults:\n  - {kind: imuNoisy, atS: 0}\n", "faults[0]",
+                        "needs gyroNoiseDegps"},
+           RefusedFault{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: 0}\n", "faults[0]",
+                        "above 0"},
+           RefusedFault{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: -1}\n",
+                        "faults[0].gyroNoiseDegps", "outside [0, 250]"},
+           RefusedFault{"faults:\n  - {kind: imuNoisy, atS: 0, accelNoiseMps2: 21}\n",
+                        "faults[0].accelNoiseMps2", "outside [0, 20]"},
+           RefusedFault{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: .inf}\n",
+                        "faults[0].gyroNoiseDegps", ""},
+           RefusedFault{"faults:\n  - {kind: imuNoisy, atS: 0, gyroNoiseDegps: 1, axis: z}\n",
+                        "faults[0].axis", "unknown field"},
        }) {
-    const LoadResult<Scenario> r =
-        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
-    ASSERT_FALSE(r.ok()) << c.yaml;
-    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
-    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
-    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+    expectRefused(c);
   }
 }
 
@@ -723,33 +697,25 @@ TEST(SimFaultsTest, LoaderReadsAndRefusesRadioDuplicationAndDelay) {
   EXPECT_EQ(sc.faults[1].direction, RadioDirection::ToRobot);
   EXPECT_EQ(sc.faults[2].value, 0.25);
   EXPECT_EQ(sc.faults[2].rna, 1);
-  struct Case {
-    const char* yaml;
-    const char* field;
-    const char* problem;
-  };
-  for (const Case& c : {
-           Case{"faults:\n  - {kind: radioDuplication, atS: 0}\n", "faults[0].duplicateRate",
-                "missing"},
-           Case{"faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 1.1}\n",
-                "faults[0].duplicateRate", "outside [0, 1]"},
-           Case{"faults:\n  - {kind: radioDelay, atS: 0}\n", "faults[0].delayS", "missing"},
-           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 0}\n", "faults[0].delayS",
-                "outside [0.001, 60]"},
-           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: .nan}\n", "faults[0].delayS", ""},
-           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 1, delayRate: 2}\n",
-                "faults[0].delayRate", "outside [0, 1]"},
-           Case{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 1, rna: 4}\n", "faults[0].rna",
-                "no relay node has RNA 4"},
-           Case{"faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 1, delayS: 1}\n",
-                "faults[0].delayS", "unknown field"},
+  for (const RefusedFault& c : {
+           RefusedFault{"faults:\n  - {kind: radioDuplication, atS: 0}\n",
+                        "faults[0].duplicateRate", "missing"},
+           RefusedFault{"faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 1.1}\n",
+                        "faults[0].duplicateRate", "outside [0, 1]"},
+           RefusedFault{"faults:\n  - {kind: radioDelay, atS: 0}\n", "faults[0].delayS", "missing"},
+           RefusedFault{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 0}\n", "faults[0].delayS",
+                        "outside [0.001, 60]"},
+           RefusedFault{"faults:\n  - {kind: radioDelay, atS: 0, delayS: .nan}\n",
+                        "faults[0].delayS", ""},
+           RefusedFault{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 1, delayRate: 2}\n",
+                        "faults[0].delayRate", "outside [0, 1]"},
+           RefusedFault{"faults:\n  - {kind: radioDelay, atS: 0, delayS: 1, rna: 4}\n",
+                        "faults[0].rna", "no relay node has RNA 4"},
+           RefusedFault{
+               "faults:\n  - {kind: radioDuplication, atS: 0, duplicateRate: 1, delayS: 1}\n",
+               "faults[0].delayS", "unknown field"},
        }) {
-    const LoadResult<Scenario> r =
-        loadScenarioText(std::string(kStraight) + c.yaml, "inline.yaml", PIPENAV_SOURCE_DIR);
-    ASSERT_FALSE(r.ok()) << c.yaml;
-    EXPECT_EQ(r.error().field(), c.field) << r.error().what();
-    EXPECT_NE(r.error().problem().find(c.problem), std::string::npos) << r.error().what();
-    EXPECT_EQ(r.error().line(), 13) << r.error().what();
+    expectRefused(c);
   }
 }
 
